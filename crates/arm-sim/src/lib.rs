@@ -17,6 +17,7 @@ pub mod model;
 pub mod output;
 pub mod plot;
 pub mod report;
+pub mod rig;
 pub mod scenario;
 pub mod sim;
 pub mod spring;
