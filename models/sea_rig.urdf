@@ -19,8 +19,9 @@
     clamped  the joint's limits set to [0, 0]: a rigid clamp (6.2, "with the actuator output
              shaft clamped");
     free     nothing;
-    driven   rapier's implicit joint motor as the position-controlled harmonic-drive motor
-             (stiffness and damping stated in world.rs);
+    driven   rapier's implicit joint motor as the position-controlled harmonic-drive motor,
+             with its rotor's reflected inertia added to the output link (stiffness, damping
+             and inertia stated and explained in world.rs);
     surface  a fixed plate beside the pad at the lever's tip, aluminium (rapier's rigid contact)
              or rubber (the project's compliant contact), pressed by positive torque (6.6).
 

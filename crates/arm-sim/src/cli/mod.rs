@@ -8,6 +8,7 @@
 
 mod analyze;
 mod bench;
+mod rig;
 mod run;
 mod spring;
 
@@ -44,6 +45,9 @@ pub enum Command {
     /// Time a scenario on one core: steps per second and real-time factor, with and without
     /// the SEAs.
     Bench(bench::BenchArgs),
+    /// The virtual test rig: the thesis's chapter 6 experiments in simulation, each number
+    /// beside the thesis's (Markdown report, JSON summary, SVG plots).
+    Rig(rig::RigArgs),
 }
 
 /// Input the user gave that is wrong, found by the CLI itself (a flag's value out of range).
@@ -58,6 +62,7 @@ pub fn run(cli: Cli) -> anyhow::Result<u8> {
         Command::Spring(args) => spring::run(&args).map(|()| 0),
         Command::Run(args) => run::run_command(&args),
         Command::Bench(args) => bench::run_bench(&args).map(|()| 0),
+        Command::Rig(args) => rig::run_rig(&args).map(|()| 0),
     }
 }
 
@@ -70,6 +75,14 @@ fn is_bad_input(e: &anyhow::Error) -> bool {
             || c.is::<sea_joint::analysis::spring_design::SpringDesignError>()
             || c.is::<arm_sim::scenario::ScenarioError>()
             || c.is::<arm_sim::model::ModelError>()
+            || matches!(
+                c.downcast_ref::<arm_sim::rig::RigError>(),
+                Some(
+                    arm_sim::rig::RigError::Model(_)
+                        | arm_sim::rig::RigError::NotARig { .. }
+                        | arm_sim::rig::RigError::Actuator(_)
+                )
+            )
             || matches!(
                 c.downcast_ref::<arm_sim::sim::SimError>(),
                 Some(

@@ -8,8 +8,10 @@
 //! - [`fit`]: second-order fits to the sweeps (eq 6.1, 6.3).
 //! - [`thesis`]: the thesis's chapter 6 results as data.
 
+pub mod experiments;
 pub mod fit;
 pub mod fourier;
+pub mod report;
 pub mod sine;
 pub mod sweep;
 pub mod thesis;

@@ -36,14 +36,15 @@ pub enum Excitation {
         command: Command,
     },
     /// A desired output torque and an output motion at the same frequency, the motion's phasor
-    /// being `torque phasor / impedance`: the performance-limit test of 6.7 (and Fig 6-13).
-    TorqueAtImpedance {
+    /// being the torque's times `motion_per_torque`: with `1/Z` the motion presents the
+    /// impedance `Z = T_l/θ_l` to a perfect torque loop. The performance-limit test (6.7).
+    TorqueWithMotion {
         /// Torque amplitude, N·m.
         amplitude_nm: f64,
-        /// Re of the impedance the motion presents, N·m/rad.
-        impedance_re_nm_per_rad: f64,
-        /// Im of the impedance, N·m/rad.
-        impedance_im_nm_per_rad: f64,
+        /// Re of the motion phasor per unit torque phasor, rad/(N·m).
+        motion_re_rad_per_nm: f64,
+        /// Im of it, rad/(N·m).
+        motion_im_rad_per_nm: f64,
     },
 }
 
@@ -81,9 +82,15 @@ pub struct SineResult {
     /// RMS of (output torque − desired torque) over RMS of the desired torque's variation, over
     /// the measured periods; NaN when no torque is commanded.
     pub tracking_error: f64,
+    /// RMS of (output torque − a sinusoid of the desired amplitude at the output's own phase),
+    /// the means removed, over RMS of the desired torque's variation: amplitude error and
+    /// distortion (clipping) without the torque loop's phase lag. The performance-limit test
+    /// uses it (see `experiments::limits`). NaN when no torque is commanded.
+    pub shape_error: f64,
     /// Largest |output torque| over the measured periods, N·m.
     pub peak_torque_nm: f64,
-    /// Whether the motor's current limit clamped the command at any tick of the measurement.
+    /// Whether the motor's current limit clamped the command, or the current or the supply
+    /// voltage saturated, at any step of the measurement.
     pub saturated: bool,
 }
 
@@ -117,6 +124,17 @@ pub fn run_sine(
     actuator: &ActuatorParams,
     test: &SineTest,
 ) -> Result<SineResult, RigError> {
+    run_sine_with_trace(model, actuator, test).map(|(r, _)| r)
+}
+
+/// [`run_sine`], also returning the output torque over the measured periods, its mean removed
+/// (N·m, one sample per step). Two tests of the same frequency, timing and step sample the same
+/// instants, so their traces can be compared sample by sample.
+pub fn run_sine_with_trace(
+    model: &ArmModel,
+    actuator: &ActuatorParams,
+    test: &SineTest,
+) -> Result<(SineResult, Vec<f64>), RigError> {
     let mut rig = RigWorld::new(model, Some(actuator), test.fixture.clone(), test.dt_s)?;
     let w = test.w_rad_s;
     let period = TAU / w;
@@ -169,14 +187,13 @@ pub fn run_sine(
                 rig.set_position_target(a, v);
                 (a, f64::NAN)
             }
-            Excitation::TorqueAtImpedance {
+            Excitation::TorqueWithMotion {
                 amplitude_nm,
-                impedance_re_nm_per_rad,
-                impedance_im_nm_per_rad,
+                motion_re_rad_per_nm,
+                motion_im_rad_per_nm,
             } => {
-                let z = Complex64::new(impedance_re_nm_per_rad, impedance_im_nm_per_rad);
-                // θ̂ = T̂/Z with T(t) = Im(A·e^{jωt}) and θ(t) = Im(θ̂·e^{jωt}).
-                let theta = Complex64::new(amplitude_nm, 0.0) / z;
+                // θ̂ = T̂·m with T(t) = Im(A·e^{jωt}) and θ(t) = Im(θ̂·e^{jωt}).
+                let theta = amplitude_nm * Complex64::new(motion_re_rad_per_nm, motion_im_rad_per_nm);
                 let e = Complex64::from_polar(1.0, w * t);
                 let a = r * (theta * e).im;
                 let v = r * (theta * Complex64::new(0.0, w) * e).im + dr * (theta * e).im;
@@ -194,7 +211,10 @@ pub fn run_sine(
             angle.push(s.angle_rad);
             desired.push(desired_nm);
             peak = peak.max(s.torque_nm.abs());
-            saturated |= rig.sea().telemetry().current_limited;
+            let sea = rig.sea();
+            saturated |= sea.telemetry().current_limited
+                || sea.events().current_saturation.active
+                || sea.events().voltage_saturation.active;
         }
     }
     let demean = |v: &mut Vec<f64>| {
@@ -214,16 +234,32 @@ pub fn run_sine(
     } else {
         f64::NAN
     };
-    for v in [&mut exc, &mut torque, &mut angle] {
+    for v in [&mut exc, &mut torque, &mut angle, &mut desired] {
         demean(v);
     }
-    Ok(SineResult {
+    let torque_amp = complex_amplitude(&torque, &times, w);
+    let shape_error = if desired.iter().all(|d| d.is_finite()) {
+        let desired_amp = complex_amplitude(&desired, &times, w).norm();
+        let ideal = Complex64::from_polar(desired_amp, torque_amp.arg());
+        let (mut err, mut var) = (0.0, 0.0);
+        for ((&t, &x), &d) in times.iter().zip(&torque).zip(&desired) {
+            let reference = (ideal * Complex64::from_polar(1.0, w * t)).re;
+            err += (x - reference).powi(2);
+            var += d * d;
+        }
+        (err / var).sqrt()
+    } else {
+        f64::NAN
+    };
+    let result = SineResult {
         w_rad_s: w,
         excitation: complex_amplitude(&exc, &times, w),
-        torque: complex_amplitude(&torque, &times, w),
+        torque: torque_amp,
         angle: complex_amplitude(&angle, &times, w),
         tracking_error,
+        shape_error,
         peak_torque_nm: peak,
         saturated,
-    })
+    };
+    Ok((result, torque))
 }

@@ -5,7 +5,8 @@
 use crate::contact::{ContactError, ContactWorld, Material, MaterialKind};
 use crate::model::{ArmModel, ModelError};
 use rapier3d::dynamics::{
-    JointAxis, MotorModel, MultibodyJointHandle, RigidBodyBuilder, RigidBodyHandle,
+    JointAxis, MassProperties, MotorModel, MultibodyJointHandle, RigidBodyBuilder,
+    RigidBodyHandle,
 };
 use rapier3d::geometry::{ColliderBuilder, ColliderHandle};
 use rapier3d::math::{Pose, Real, Vector};
@@ -15,11 +16,22 @@ use sea_joint::{ActuatorParams, Command, SeaJoint, StepError};
 /// The rig's position motor (the thesis's RH-14 harmonic-drive servo), as rapier's implicit
 /// joint motor on the output DOF: stiffness, N·m/rad. Chosen stiff against everything the SEA
 /// can do: its 4 N·m rating moves it by 0.8 mrad, against test motions of 5 mrad and up; the
-/// experiments measure the motion actually achieved, as the thesis did (6.7).
+/// experiments measure the motion actually achieved, as the thesis did (6.7). With
+/// [`POSITION_MOTOR_INERTIA_KG_M2`] on the shaft it closes at √(5000/0.0206) = 490 rad/s.
 pub const POSITION_MOTOR_STIFFNESS_NM_PER_RAD: f64 = 5000.0;
-/// The position motor's damping, N·m·s/rad: with the output link's 6.0e-4 kg·m² the servo alone
-/// rings at √(5000/6e-4) = 2900 rad/s, and 5 N·m·s/rad damps it at ζ ≈ 1.4.
+/// The position motor's damping, N·m·s/rad: ζ = 5/(2·√(5000·0.0206)) = 0.25 on the shaft with
+/// the rotor's inertia (rapier's implicit motor is stable at any gain; this damping only keeps
+/// the servo's own ringing out of the measurements).
 pub const POSITION_MOTOR_DAMPING_NM_S_PER_RAD: f64 = 5.0;
+/// The position motor's rotor inertia as the output shaft feels it, kg·m², added to the output
+/// link when the fixture is [`Fixture::Driven`]. The thesis gives no figure for the RH-14-6002
+/// and its harmonic drive; 0.02 kg·m² is assumed, of the order of a small servo motor's rotor
+/// reflected through a 100:1 harmonic drive. It matters numerically as well: on the bare lever
+/// (6.0e-4 kg·m²) the stiff motor and the SEA trade large velocity corrections every step, and
+/// at the sweeps' 0.5 ms step that read as an extra 0.05 N·m·s/rad of damping in the measured
+/// closed-loop impedance (it vanishes at 0.1 ms); with the rotor's inertia the measured
+/// impedance is within 6 % of the linear model's at 10 rad/s under the linear assumptions.
+pub const POSITION_MOTOR_INERTIA_KG_M2: f64 = 0.02;
 /// Gap between the pad and the plate at angle 0, m: the plate's face is tangent to the pad.
 const PLATE_GAP_M: f64 = 0.0;
 /// The pad's centre on the output link (x), and its radius, m: as in `models/sea_rig.urdf`.
@@ -67,6 +79,17 @@ pub enum RigError {
     /// A command the joint refused.
     #[error("rig command: {0}")]
     Command(#[from] StepError),
+    /// A plot.
+    #[error(transparent)]
+    Plot(#[from] crate::plot::PlotError),
+    /// A fit.
+    #[error("{what}: {source}")]
+    Fit {
+        /// Which sweep.
+        what: String,
+        /// Why it failed.
+        source: super::fit::FitError,
+    },
     /// The simulation blew up (a non-finite state).
     #[error("the rig diverged at t = {time_s} s: {what} = {value}")]
     Diverged {
@@ -175,6 +198,17 @@ impl RigWorld {
             .link(&spec.child_link)
             .ok_or_else(|| not_rig("its output link was not inserted"))?;
         let mut drive = SeaDrive::new();
+        if fixture == Fixture::Driven {
+            // The position motor's rotor, reflected through its gear, turns with the shaft.
+            if let Some(rb) = world.bodies.get_mut(link) {
+                let i = POSITION_MOTOR_INERTIA_KG_M2 as Real;
+                rb.set_additional_mass_properties(
+                    MassProperties::new(Vector::ZERO, 0.0, Vector::new(i, i, i)),
+                    true,
+                );
+                rb.recompute_mass_properties_from_colliders(&world.colliders);
+            }
+        }
         let options = AttachOptions {
             keep_rapier_motor: true,
             ..AttachOptions::default()
