@@ -18,7 +18,10 @@ fn default_model() -> PathBuf {
     if local.exists() {
         local
     } else {
-        PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../models/sea_rig.urdf"))
+        PathBuf::from(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../models/sea_rig.urdf"
+        ))
     }
 }
 
@@ -139,7 +142,15 @@ pub fn run_rig(args: &RigArgs) -> anyhow::Result<()> {
         actuator_source: source,
         model: model_path.display().to_string(),
         threads,
-        command: format!("arm-sim {}", command.iter().skip(1).cloned().collect::<Vec<_>>().join(" ")),
+        command: format!(
+            "arm-sim {}",
+            command
+                .iter()
+                .skip(1)
+                .cloned()
+                .collect::<Vec<_>>()
+                .join(" ")
+        ),
         experiments: outputs,
     };
     let json = serde_json::to_string_pretty(&report).context("cannot format the JSON")?;
@@ -160,7 +171,10 @@ pub fn run_rig(args: &RigArgs) -> anyhow::Result<()> {
     } else {
         println!("{markdown}");
         if let Some(dir) = &args.out {
-            println!("wrote {}/report.md, summary.json and the plots", dir.display());
+            println!(
+                "wrote {}/report.md, summary.json and the plots",
+                dir.display()
+            );
         }
     }
     Ok(())

@@ -193,7 +193,8 @@ pub fn run_sine_with_trace(
                 motion_im_rad_per_nm,
             } => {
                 // θ̂ = T̂·m with T(t) = Im(A·e^{jωt}) and θ(t) = Im(θ̂·e^{jωt}).
-                let theta = amplitude_nm * Complex64::new(motion_re_rad_per_nm, motion_im_rad_per_nm);
+                let theta =
+                    amplitude_nm * Complex64::new(motion_re_rad_per_nm, motion_im_rad_per_nm);
                 let e = Complex64::from_polar(1.0, w * t);
                 let a = r * (theta * e).im;
                 let v = r * (theta * Complex64::new(0.0, w) * e).im + dr * (theta * e).im;

@@ -5,8 +5,7 @@
 use crate::contact::{ContactError, ContactWorld, Material, MaterialKind};
 use crate::model::{ArmModel, ModelError};
 use rapier3d::dynamics::{
-    JointAxis, MassProperties, MotorModel, MultibodyJointHandle, RigidBodyBuilder,
-    RigidBodyHandle,
+    JointAxis, MassProperties, MotorModel, MultibodyJointHandle, RigidBodyBuilder, RigidBodyHandle,
 };
 use rapier3d::geometry::{ColliderBuilder, ColliderHandle};
 use rapier3d::math::{Pose, Real, Vector};

@@ -70,12 +70,7 @@ fn nearest(freqs: &[f64], w: f64) -> usize {
     freqs
         .iter()
         .enumerate()
-        .min_by(|a, b| {
-            (a.1 / w)
-                .ln()
-                .abs()
-                .total_cmp(&(b.1 / w).ln().abs())
-        })
+        .min_by(|a, b| (a.1 / w).ln().abs().total_cmp(&(b.1 / w).ln().abs()))
         .map_or(0, |(i, _)| i)
 }
 
@@ -172,8 +167,14 @@ pub fn closed_loop(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         .map(|r| r.iter().map(|x| x.impedance()).collect())
         .collect();
     let dense = log_spaced(lo, hi, 300);
-    let pred_force: Vec<Complex64> = dense.iter().map(|&w| model.force_tf_closed_loop(w)).collect();
-    let pred_imp: Vec<Complex64> = dense.iter().map(|&w| model.impedance_closed_loop(w)).collect();
+    let pred_force: Vec<Complex64> = dense
+        .iter()
+        .map(|&w| model.force_tf_closed_loop(w))
+        .collect();
+    let pred_imp: Vec<Complex64> = dense
+        .iter()
+        .map(|&w| model.impedance_closed_loop(w))
+        .collect();
     let open_imp: Vec<Complex64> = {
         let mut q = ctx.actuator.clone();
         q.controller.enabled = false;
@@ -231,8 +232,16 @@ pub fn closed_loop(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     for (r, z) in runs.iter().zip(&imp) {
         let last = z.len() - 1;
         comparisons.push(Comparison::new(
-            format!("closed-loop impedance, {}: |Z| at {} rad/s; resonance (N·m/rad)", r.label, sig3(freqs[last])),
-            format!("{}; {}", sig3(z[last].norm()), resonance_text(resonance(&freqs, z))),
+            format!(
+                "closed-loop impedance, {}: |Z| at {} rad/s; resonance (N·m/rad)",
+                r.label,
+                sig3(freqs[last])
+            ),
+            format!(
+                "{}; {}",
+                sig3(z[last].norm()),
+                resonance_text(resonance(&freqs, z))
+            ),
             format!(
                 "high-frequency {}; under-damped near {} rad/s",
                 sig3(thesis.high_frequency_impedance_nm_per_rad),
@@ -383,7 +392,10 @@ pub fn kff(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
             })
         })
         .collect();
-    let models: Vec<LinearModel> = cases.iter().map(|c| LinearModel::from_params(&c.2)).collect();
+    let models: Vec<LinearModel> = cases
+        .iter()
+        .map(|c| LinearModel::from_params(&c.2))
+        .collect();
     let excitations: Vec<Box<dyn Fn(f64) -> Excitation>> = models
         .iter()
         .map(|m| {
@@ -414,7 +426,12 @@ pub fn kff(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         let sampled = SampledLoop::from_params(&c.2).impedance(w10).norm();
         low.push(sim);
         comparisons.push(Comparison::new(
-            format!("|Z({} rad/s)|, K_ff = {}, {} (N·m/rad)", sig3(w10), c.1, c.0),
+            format!(
+                "|Z({} rad/s)|, K_ff = {}, {} (N·m/rad)",
+                sig3(w10),
+                c.1,
+                c.0
+            ),
             sig3(sim),
             if (c.1 - thesis.chosen).abs() < 1e-12 {
                 "lower with larger K_ff; 0.27 chosen".to_string()
@@ -433,15 +450,16 @@ pub fn kff(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     let monotone = |v: &[f64]| v.windows(2).all(|w| w[1] <= w[0]);
     let (given, linear) = (&low[..k], &low[k..]);
     let list = |v: &[f64]| v.iter().map(|x| sig3(*x)).collect::<Vec<_>>().join(" → ");
-    let findings = vec![
-        format!(
+    let findings =
+        vec![
+            format!(
             "Under the linear assumptions (ideal sensing and drive, no friction or backlash) the \
              impedance at {} rad/s {} with K_ff ({}), as the linear model and the thesis say.",
             sig3(w10),
             if monotone(linear) { "falls" } else { "does not fall monotonically" },
             list(linear)
         ),
-        format!(
+            format!(
             "With the actuator as given it {} ({}), {}. The feedforward torque K_ff·J·θ̈_l comes \
              from the load acceleration, estimated by differencing the encoder (1440 counts per \
              motor turn, 6.6e-5 rad at the joint) twice at 250 Hz: a resolution of about \
@@ -452,7 +470,7 @@ pub fn kff(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
             list(given),
             if monotone(given) { "as in the thesis" } else { "unlike the thesis" }
         ),
-    ];
+        ];
     let dense = log_spaced(lo, hi, 300);
     let mut zs: Vec<BodeSeries> = cases
         .iter()

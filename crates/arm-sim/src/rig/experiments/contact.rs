@@ -325,22 +325,34 @@ pub fn contact(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     bar.finish_and_clear();
     let traces: Vec<(Trace, Option<HoldFigures>)> = traces.into_iter().collect::<Result<_, _>>()?;
     let steps: Vec<(StepFigures, StepFigures)> = (0..2)
-        .map(|m| (step_figures(&traces[m].0, true), step_figures(&traces[m].0, false)))
+        .map(|m| {
+            (
+                step_figures(&traces[m].0, true),
+                step_figures(&traces[m].0, false),
+            )
+        })
         .collect();
-    let sines: Vec<(f64, f64, f64)> = (0..2).map(|m| sine_figures(&traces[2 + m].0, SINE.2)).collect();
+    let sines: Vec<(f64, f64, f64)> = (0..2)
+        .map(|m| sine_figures(&traces[2 + m].0, SINE.2))
+        .collect();
     let holds: Vec<HoldFigures> = (0..2)
-        .map(|m| traces[4 + m].1.unwrap_or(HoldFigures {
-            early_rms_nm: f64::NAN,
-            late_rms_nm: f64::NAN,
-            late_mean_nm: f64::NAN,
-        }))
+        .map(|m| {
+            traces[4 + m].1.unwrap_or(HoldFigures {
+                early_rms_nm: f64::NAN,
+                late_rms_nm: f64::NAN,
+                late_mean_nm: f64::NAN,
+            })
+        })
         .collect();
     let moving = sine_figures(&traces[6].0, hz);
 
     let mut comparisons = Vec::new();
     for (m, mat) in materials.iter().enumerate() {
         comparisons.push(Comparison::new(
-            format!("stable in contact with {} (10 s hold at {} N·m)", mat.name, HOLD.0),
+            format!(
+                "stable in contact with {} (10 s hold at {} N·m)",
+                mat.name, HOLD.0
+            ),
             format!(
                 "{} (oscillation RMS {} → {} N·m)",
                 if holds[m].stable() { "yes" } else { "no" },
@@ -367,7 +379,10 @@ pub fn contact(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     for (m, mat) in materials.iter().enumerate() {
         let s = &steps[m].0;
         comparisons.push(Comparison::new(
-            format!("square wave on {}: rise time, overshoot, settled error", mat.name),
+            format!(
+                "square wave on {}: rise time, overshoot, settled error",
+                mat.name
+            ),
             format!(
                 "{} ms, {} %, {} %",
                 sig3(1e3 * s.rise_time_s),
@@ -416,8 +431,20 @@ pub fn contact(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     let findings = vec![format!(
         "Both surfaces stay stable, as in the thesis. Peak contact force on the square wave: \
          aluminium {} N, rubber {} N (the torque over the 0.11 m lever is {} N).",
-        sig3(traces[0].0.contact_force_n.iter().fold(0.0, |a: f64, &b| a.max(b))),
-        sig3(traces[1].0.contact_force_n.iter().fold(0.0, |a: f64, &b| a.max(b))),
+        sig3(
+            traces[0]
+                .0
+                .contact_force_n
+                .iter()
+                .fold(0.0, |a: f64, &b| a.max(b))
+        ),
+        sig3(
+            traces[1]
+                .0
+                .contact_force_n
+                .iter()
+                .fold(0.0, |a: f64, &b| a.max(b))
+        ),
         sig3(SQUARE_LEVELS_NM.1 / 0.11)
     )];
 

@@ -277,7 +277,10 @@ pub fn identify_impedance(ctx: &RigContext) -> Result<ExperimentOutput, RigError
                 source,
             })
         };
-        fits.push((fit(Numerator::SecondOrder)?, fit(Numerator::SecondOrderDamped)?));
+        fits.push((
+            fit(Numerator::SecondOrder)?,
+            fit(Numerator::SecondOrderDamped)?,
+        ));
     }
     let k = ctx.actuator.spring.mean_stiffness_nm_per_rad();
     let wn_model = models[0].natural_frequency_rad_s();
@@ -311,7 +314,10 @@ pub fn identify_impedance(ctx: &RigContext) -> Result<ExperimentOutput, RigError
             "",
         ));
         comparisons.push(Comparison::new(
-            format!("numerator c (high-frequency stiffness), {} (N·m/rad)", v.label),
+            format!(
+                "numerator c (high-frequency stiffness), {} (N·m/rad)",
+                v.label
+            ),
             format!("{} (with the s term: {})", sig3(f.c), sig3(fd.c)),
             sig3(thesis.c),
             &thesis.section,

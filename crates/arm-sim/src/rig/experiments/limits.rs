@@ -176,8 +176,12 @@ pub fn limits(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         .flat_map(|(fi, &w)| {
             let axis = grid_axis(half_width(&eq44, w), n);
             let axis2 = axis.clone();
-            axis.into_iter()
-                .flat_map(move |im| axis2.clone().into_iter().map(move |re| (fi, Complex64::new(re, im))))
+            axis.into_iter().flat_map(move |im| {
+                axis2
+                    .clone()
+                    .into_iter()
+                    .map(move |re| (fi, Complex64::new(re, im)))
+            })
         })
         .collect();
     let bar = progress_bar(cells.len(), "limits", ctx.progress);
@@ -208,7 +212,13 @@ pub fn limits(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         let sim: Vec<f64> = cells.iter().map(|c| c.max_torque_nm).collect();
         let theory44: Vec<f64> = cells
             .iter()
-            .map(|c| eq44.capped_limit(LimitKind::CurrentSaturation, w, Complex64::new(c.target_re, c.target_im)))
+            .map(|c| {
+                eq44.capped_limit(
+                    LimitKind::CurrentSaturation,
+                    w,
+                    Complex64::new(c.target_re, c.target_im),
+                )
+            })
             .collect();
         let theory_ours: Vec<f64> = cells
             .iter()
@@ -218,10 +228,11 @@ pub fn limits(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
                     .min(ours.capped_limit(LimitKind::VoltageSaturation, w, z))
             })
             .collect();
-        let (imax, best) = sim
-            .iter()
-            .enumerate()
-            .fold((0, f64::NEG_INFINITY), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
+        let (imax, best) =
+            sim.iter().enumerate().fold(
+                (0, f64::NEG_INFINITY),
+                |b, (i, &v)| if v > b.1 { (i, v) } else { b },
+            );
         let hole = sim.iter().filter(|&&v| v <= 0.0).count();
         let hole44 = theory44.iter().filter(|&&v| v < LADDER_MIN_NM).count();
         let mut gains: Vec<f64> = cells.iter().map(|c| c.loop_gain).collect();
@@ -278,8 +289,16 @@ pub fn limits(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
             ),
         ));
         let markers = vec![
-            Marker { re: eq44.inertia_kg_m2 * w * w, im: 0.0, label: "Jω²".to_string() },
-            Marker { re: -eq44.stiffness_nm_per_rad, im: 0.0, label: "−k".to_string() },
+            Marker {
+                re: eq44.inertia_kg_m2 * w * w,
+                im: 0.0,
+                label: "Jω²".to_string(),
+            },
+            Marker {
+                re: -eq44.stiffness_nm_per_rad,
+                im: 0.0,
+                label: "−k".to_string(),
+            },
         ];
         let map = |title: String, values: Vec<f64>| HeatMap {
             title,
