@@ -4,7 +4,7 @@
 
 use super::{
     linear_assumptions, run_sweeps, sig3, Comparison, Experiment, ExperimentOutput, RigContext,
-    SWEEP_RANGE_RAD_S,
+    SweepSpec, SWEEP_RANGE_RAD_S,
 };
 use crate::plot::{render_bode, BodePlot, BodeSeries, LegendCorner};
 use crate::report::RenderedPlot;
@@ -133,7 +133,7 @@ pub fn closed_loop(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     let force_exc: Vec<Box<dyn Fn(f64) -> Excitation>> = runs
         .iter()
         .map(|r| {
-            let (m, bias, target) = (model.clone(), r.bias_nm, r.target_nm);
+            let (m, bias, target) = (model, r.bias_nm, r.target_nm);
             Box::new(move |w: f64| Excitation::Torque {
                 amplitude_nm: (target / m.force_tf_closed_loop(w).norm()).min(2.0 * target),
                 bias_nm: bias,
@@ -143,14 +143,14 @@ pub fn closed_loop(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     let imp_exc: Vec<Box<dyn Fn(f64) -> Excitation>> = runs
         .iter()
         .map(|r| {
-            let (m, bias, target) = (model.clone(), r.bias_nm, r.target_nm);
+            let (m, bias, target) = (model, r.bias_nm, r.target_nm);
             Box::new(move |w: f64| Excitation::Motion {
                 amplitude_rad: (target / m.impedance_closed_loop(w).norm()).min(MOTION_MAX_RAD),
                 command: Command::Torque { torque_nm: bias },
             }) as Box<dyn Fn(f64) -> Excitation>
         })
         .collect();
-    let mut sweeps: Vec<(ActuatorParams, Fixture, &dyn Fn(f64) -> Excitation)> = Vec::new();
+    let mut sweeps: Vec<SweepSpec<'_>> = Vec::new();
     for (r, e) in runs.iter().zip(&force_exc) {
         sweeps.push((r.actuator.clone(), Fixture::Clamped, e.as_ref()));
     }
@@ -399,7 +399,7 @@ pub fn kff(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     let excitations: Vec<Box<dyn Fn(f64) -> Excitation>> = models
         .iter()
         .map(|m| {
-            let m = m.clone();
+            let m = *m;
             Box::new(move |w: f64| Excitation::Motion {
                 amplitude_rad: (TARGET_NM / m.impedance_closed_loop(w).norm()).min(MOTION_MAX_RAD),
                 command: Command::Torque { torque_nm: 0.0 },

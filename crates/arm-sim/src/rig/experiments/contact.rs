@@ -459,10 +459,11 @@ pub fn contact(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         panels: vec![
             Panel {
                 y_label: "output torque, N·m".to_string(),
+                // Desired last, so each surface keeps its colour in every panel.
                 series: vec![
-                    ts("desired", &traces[0].0.desired_nm),
                     ts("aluminium", &traces[0].0.torque_nm),
                     ts("rubber", &traces[1].0.torque_nm),
+                    ts("desired", &traces[0].0.desired_nm),
                 ],
             },
             Panel {
@@ -487,16 +488,16 @@ pub fn contact(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
             Panel {
                 y_label: "output torque in contact, N·m".to_string(),
                 series: vec![
-                    ts_s("desired", &traces[2].0.desired_nm),
                     ts_s("aluminium", &traces[2].0.torque_nm),
                     ts_s("rubber", &traces[3].0.torque_nm),
+                    ts_s("desired", &traces[2].0.desired_nm),
                 ],
             },
             Panel {
                 y_label: "shaft moving: torque, N·m".to_string(),
                 series: vec![
-                    ts_s("desired", &traces[6].0.desired_nm),
                     ts_s("output", &traces[6].0.torque_nm),
+                    ts_s("desired", &traces[6].0.desired_nm),
                 ],
             },
             Panel {
@@ -575,4 +576,29 @@ pub fn contact(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         wall_time_s: 0.0,
         plots,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn growth_is_unstable_and_noise_is_not() {
+        let f = |early, late| HoldFigures {
+            early_rms_nm: early,
+            late_rms_nm: late,
+            late_mean_nm: 1.0,
+        };
+        assert!(f(0.010, 0.0105).stable());
+        assert!(f(0.0, 0.0009).stable());
+        assert!(!f(0.010, 0.013).stable());
+        assert!(!f(0.010, f64::NAN).stable());
+    }
+
+    #[test]
+    fn overshoot_gives_the_second_order_damping_ratio() {
+        // 16.3 % overshoot is ζ = 0.5.
+        assert!((damping_from_overshoot(0.163) - 0.5).abs() < 1e-3);
+        assert_eq!(damping_from_overshoot(0.0), 1.0);
+    }
 }

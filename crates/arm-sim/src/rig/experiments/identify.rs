@@ -86,7 +86,7 @@ pub fn identify_force(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     let excitations: Vec<Box<dyn Fn(f64) -> Excitation>> = models
         .iter()
         .map(|m| {
-            let m = m.clone();
+            let m = *m;
             Box::new(move |w: f64| Excitation::MotorTorque {
                 amplitude_nm: (OUTPUT_TORQUE_TARGET_NM / m.force_tf_open_loop(w).norm())
                     .min(FORCE_AMPLITUDE_MAX_NM),
@@ -251,7 +251,7 @@ pub fn identify_impedance(ctx: &RigContext) -> Result<ExperimentOutput, RigError
     let excitations: Vec<Box<dyn Fn(f64) -> Excitation>> = models
         .iter()
         .map(|m| {
-            let m = m.clone();
+            let m = *m;
             Box::new(move |w: f64| Excitation::Motion {
                 amplitude_rad: (OUTPUT_TORQUE_TARGET_NM / m.impedance_open_loop(w).norm())
                     .min(MOTION_AMPLITUDE_MAX_RAD),

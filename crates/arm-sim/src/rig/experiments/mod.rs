@@ -210,13 +210,19 @@ pub fn sweep_test(fixture: Fixture, w: f64, excitation: Excitation) -> SineTest 
     }
 }
 
+/// A sweep's excitation at each frequency (rad/s).
+pub type ExcitationAt<'a> = &'a dyn Fn(f64) -> Excitation;
+
+/// One sweep of a batch: the actuator, the fixture, the excitation per frequency.
+pub type SweepSpec<'a> = (ActuatorParams, Fixture, ExcitationAt<'a>);
+
 /// Runs a batch of sweeps (one per entry of `sweeps`: actuator, fixture, excitation per
 /// frequency) on all cores with one progress bar; results per sweep, in frequency order.
 pub fn run_sweeps(
     ctx: &RigContext,
     label: &str,
     freqs: &[f64],
-    sweeps: &[(ActuatorParams, Fixture, &dyn Fn(f64) -> Excitation)],
+    sweeps: &[SweepSpec<'_>],
 ) -> Result<Vec<Vec<SineResult>>, RigError> {
     let jobs: Vec<Job> = sweeps
         .iter()
