@@ -7,6 +7,7 @@
 //!   poles, passivity of the continuous and the sampled loop), and its plots.
 //! - [`spring`]: the `spring` command's report of a sized spring (thesis section 5.3).
 //! - [`plot`]: SVG Bode plots and impedance-plane heat maps.
+//! - [`rig`]: the virtual test rig of thesis 5.8 and the chapter 6 experiments (`arm-sim rig`).
 //! - [`table`], [`output`]: readable tables, and files written whole or not at all.
 #![warn(missing_docs)]
 

@@ -38,7 +38,7 @@ const MOVING: (f64, f64, f64) = (1.0, 2.0, -20.0);
 /// Torque held in the stability test, N·m, and its length, s.
 pub const HOLD: (f64, f64) = (1.0, 10.0);
 /// Samples kept per plotted trace.
-const PLOT_POINTS: usize = 1500;
+const PLOT_POINTS: usize = 1000;
 
 /// A recorded run.
 #[derive(Debug, Clone, Default)]

@@ -65,13 +65,30 @@ fn sweep_json(freqs: &[f64], g: &[Complex64]) -> serde_json::Value {
     })
 }
 
-/// Why the full actuator's fit departs from the linear one: the nonlinearities in the order of
-/// their effect on an open-loop sweep.
-const NONLINEAR_NOTE: &str = "backlash (the preset's assumed 0.5°) lets the motor rattle \
-    torque-free inside the band, and the gearbox efficiency (0.60 both ways, as a loss \
-    proportional to the transmitted torque) acts like load-dependent friction that can lock \
-    small oscillations; the thesis's clean resonance suggests its gear train lost much less \
-    at these small oscillating loads";
+/// Why the full actuator's fit departs from the linear one, as separate probes (each
+/// nonlinearity alone, the same sweep) found it.
+const NONLINEAR_NOTE: &str = "backlash alone (the preset's assumed 0.5°) breaks the \
+    resonance: near ωn the shaped drive moves the motor by about ±4 mrad, inside the ±4.4 mrad \
+    band, so it rattles without loading the spring; the gearbox efficiency alone (0.60 both \
+    ways, a loss proportional to the transmitted torque) roughly doubles ζ. The thesis's clean \
+    resonance with ζ = 0.10 says its gear train had less effective backlash and loss at these \
+    small oscillating loads than the preset assumes";
+
+/// Fits with a larger RMS relative error than this are reported as no fit: their coefficients
+/// describe no resonance of the data.
+const FIT_VALID_RMS: f64 = 0.25;
+
+/// `value` of a fit, or "no fit" when the fit is not valid.
+fn fitted(f: &SecondOrderFit, value: f64) -> String {
+    if f.rms_relative_error <= FIT_VALID_RMS {
+        sig3(value)
+    } else {
+        format!(
+            "no fit (RMS error {} %)",
+            sig3(100.0 * f.rms_relative_error)
+        )
+    }
+}
 
 /// `identify-force`.
 pub fn identify_force(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
@@ -119,7 +136,7 @@ pub fn identify_force(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     for (v, f) in variants.iter().zip(&fits) {
         comparisons.push(Comparison::new(
             format!("ωn, {} (rad/s)", v.label),
-            sig3(f.natural_frequency_rad_s),
+            fitted(f, f.natural_frequency_rad_s),
             sig3(thesis.natural_frequency_rad_s),
             &thesis.section,
             format!(
@@ -130,14 +147,14 @@ pub fn identify_force(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         ));
         comparisons.push(Comparison::new(
             format!("ζ, {}", v.label),
-            sig3(f.damping_ratio),
+            fitted(f, f.damping_ratio),
             sig3(thesis.damping_ratio),
             &thesis.section,
             format!("b/(2√(kJ)) of the model: {}", sig3(zeta_model)),
         ));
         comparisons.push(Comparison::new(
             format!("DC gain c/a₀, {}", v.label),
-            sig3(f.c / f.a0),
+            fitted(f, f.c / f.a0),
             "1.01 (1494/1475, once scaled from current to motor torque)",
             &thesis.section,
             "1 for the lossless linear plant",
@@ -167,13 +184,10 @@ pub fn identify_force(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
             sig3(lossless.damping_ratio)
         ),
         format!(
-            "The actuator as given fits a second-order model with {} % RMS error (ωn = {} rad/s, \
-             ζ = {}): {NONLINEAR_NOTE}. The thesis measured a clean second-order response, so \
-             this is a disagreement in the preset's assumed backlash and efficiency, not a \
-             property of SEAs; the preset was not tuned to remove it.",
-            sig3(100.0 * as_given.rms_relative_error),
-            sig3(as_given.natural_frequency_rad_s),
-            sig3(as_given.damping_ratio)
+            "The actuator as given fits a second-order model with {} % RMS error: \
+             {NONLINEAR_NOTE}. This is a disagreement with the preset's assumed backlash and \
+             efficiency, not a property of SEAs; the preset was not tuned to remove it.",
+            sig3(100.0 * as_given.rms_relative_error)
         ),
     ];
     let thesis_model = {
@@ -289,25 +303,24 @@ pub fn identify_impedance(ctx: &RigContext) -> Result<ExperimentOutput, RigError
         comparisons.push(Comparison::new(
             format!("ωn, {} (rad/s)", v.label),
             format!(
-                "{} (with the s term: {})",
-                sig3(f.natural_frequency_rad_s),
-                sig3(fd.natural_frequency_rad_s)
+                "{} (thesis form: {})",
+                fitted(fd, fd.natural_frequency_rad_s),
+                fitted(f, f.natural_frequency_rad_s)
             ),
             sig3(thesis.natural_frequency_rad_s),
             &thesis.section,
             format!(
-                "√(k/J) = {}; fit RMS error {} % ({} % with the s term)",
+                "√(k/J) = {}; fit with the s term: RMS error {} %",
                 sig3(wn_model),
-                sig3(100.0 * f.rms_relative_error),
                 sig3(100.0 * fd.rms_relative_error)
             ),
         ));
         comparisons.push(Comparison::new(
             format!("ζ, {}", v.label),
             format!(
-                "{} (with the s term: {})",
-                sig3(f.damping_ratio),
-                sig3(fd.damping_ratio)
+                "{} (thesis form: {})",
+                fitted(fd, fd.damping_ratio),
+                fitted(f, f.damping_ratio)
             ),
             sig3(thesis.damping_ratio),
             &thesis.section,
@@ -318,7 +331,7 @@ pub fn identify_impedance(ctx: &RigContext) -> Result<ExperimentOutput, RigError
                 "numerator c (high-frequency stiffness), {} (N·m/rad)",
                 v.label
             ),
-            format!("{} (with the s term: {})", sig3(f.c), sig3(fd.c)),
+            format!("{} (thesis form: {})", fitted(fd, fd.c), fitted(f, f.c)),
             sig3(thesis.c),
             &thesis.section,
             format!("−k of the preset: {}", sig3(-k)),
@@ -339,8 +352,10 @@ pub fn identify_impedance(ctx: &RigContext) -> Result<ExperimentOutput, RigError
         format!(
             "The thesis's identified ωn (36.1 rad/s) is below its force-transfer ωn (38.4); it \
              suspected bearing friction with the shaft moving. The simulation with friction and \
-             backlash gives {} rad/s: {NONLINEAR_NOTE}.",
-            sig3(fits[0].1.natural_frequency_rad_s)
+             backlash gives ωn = {} rad/s (with the s term; RMS error {} %). The same \
+             nonlinearities act as in the force sweep: {NONLINEAR_NOTE}.",
+            fitted(&fits[0].1, fits[0].1.natural_frequency_rad_s),
+            sig3(100.0 * fits[0].1.rms_relative_error)
         ),
     ];
     let dense = log_spaced(lo, hi, 300);
