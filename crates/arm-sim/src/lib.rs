@@ -7,6 +7,7 @@
 //!   poles, passivity of the continuous and the sampled loop), and its plots.
 //! - [`spring`]: the `spring` command's report of a sized spring (thesis section 5.3).
 //! - [`plot`]: SVG Bode plots and impedance-plane heat maps.
+//! - [`safety`]: the ISO/TS 15066 body model and injury measures (HIC).
 //! - [`rig`]: the virtual test rig of thesis 5.8 and the chapter 6 experiments (`arm-sim rig`).
 //! - [`table`], [`output`]: readable tables, and files written whole or not at all.
 #![warn(missing_docs)]
@@ -19,7 +20,9 @@ pub mod output;
 pub mod plot;
 pub mod report;
 pub mod rig;
+pub mod safety;
 pub mod scenario;
 pub mod sim;
 pub mod spring;
+pub mod sweep;
 pub mod table;

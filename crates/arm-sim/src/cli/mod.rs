@@ -11,6 +11,7 @@ mod bench;
 mod rig;
 mod run;
 mod spring;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 
@@ -48,6 +49,12 @@ pub enum Command {
     /// The virtual test rig: the thesis's chapter 6 experiments in simulation, each number
     /// beside the thesis's (Markdown report, JSON summary, SVG plots).
     Rig(rig::RigArgs),
+    /// Run a scenario over a grid or a seeded random sample of its parameters (in parallel,
+    /// sharded with --shard I/N, resumable) into one table, and report the safety envelope
+    /// against ISO/TS 15066.
+    Sweep(sweep::SweepArgs),
+    /// Join the tables of a sharded sweep and report its safety envelope.
+    SweepMerge(sweep::MergeArgs),
 }
 
 /// Input the user gave that is wrong, found by the CLI itself (a flag's value out of range).
@@ -63,6 +70,8 @@ pub fn run(cli: Cli) -> anyhow::Result<u8> {
         Command::Run(args) => run::run_command(&args),
         Command::Bench(args) => bench::run_bench(&args).map(|()| 0),
         Command::Rig(args) => rig::run_rig(&args).map(|()| 0),
+        Command::Sweep(args) => sweep::run(&args).map(|()| 0),
+        Command::SweepMerge(args) => sweep::run_merge(&args).map(|()| 0),
     }
 }
 
@@ -75,6 +84,16 @@ fn is_bad_input(e: &anyhow::Error) -> bool {
             || c.is::<sea_joint::analysis::spring_design::SpringDesignError>()
             || c.is::<arm_sim::scenario::ScenarioError>()
             || c.is::<arm_sim::model::ModelError>()
+            || matches!(
+                c.downcast_ref::<arm_sim::sweep::SweepError>(),
+                Some(
+                    arm_sim::sweep::SweepError::Io { .. }
+                        | arm_sim::sweep::SweepError::Parse { .. }
+                        | arm_sim::sweep::SweepError::Invalid { .. }
+                        | arm_sim::sweep::SweepError::Row { .. }
+                        | arm_sim::sweep::SweepError::Shard(_)
+                )
+            )
             || matches!(
                 c.downcast_ref::<arm_sim::rig::RigError>(),
                 Some(

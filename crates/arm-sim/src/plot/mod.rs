@@ -6,10 +6,12 @@
 
 pub mod bode;
 pub mod heatmap;
+pub mod scatter;
 pub mod timeseries;
 
 pub use bode::{render_bode, BodePlot, BodeSeries, LegendCorner};
 pub use heatmap::{render_heatmap, HeatMap, Marker};
+pub use scatter::{render_xy, HLine, XyPlot, XySeries};
 pub use timeseries::{render_timeseries, Panel, TimePlot, TimeSeries};
 
 /// Why a plot could not be drawn.

@@ -173,11 +173,15 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
         }
         match &surf.material {
             MaterialSpec::Named(n) => {
-                if !matches!(n.as_str(), "aluminium" | "rubber") {
+                if let Some(region) = n.strip_prefix("body:") {
+                    if let Err(e) = crate::safety::body::body_region(region) {
+                        return Err(bad(f("material"), n.clone(), &e.to_string()));
+                    }
+                } else if !matches!(n.as_str(), "aluminium" | "rubber") {
                     return Err(bad(
                         f("material"),
                         n.clone(),
-                        "unknown material (known: aluminium, rubber, or a table)",
+                        "unknown material (known: aluminium, rubber, body:<region>, or a table)",
                     ));
                 }
             }
@@ -199,15 +203,31 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
                 }
             }
         }
-        if let BodySpec::Free {
-            mass_kg,
-            velocity_m_s,
-        } = surf.body
-        {
-            positive(&f("body.mass_kg"), mass_kg)?;
-            for (k, v) in velocity_m_s.iter().enumerate() {
-                finite(&f(&format!("body.velocity_m_s[{k}]")), *v)?;
+        match surf.body {
+            BodySpec::Free {
+                mass_kg,
+                velocity_m_s,
+            } => {
+                positive(&f("body.mass_kg"), mass_kg)?;
+                for (k, v) in velocity_m_s.iter().enumerate() {
+                    finite(&f(&format!("body.velocity_m_s[{k}]")), *v)?;
+                }
             }
+            BodySpec::EffectiveMass { velocity_m_s } => {
+                let is_region =
+                    matches!(&surf.material, MaterialSpec::Named(n) if n.starts_with("body:"));
+                if !is_region {
+                    return Err(bad(
+                        f("body"),
+                        "effective_mass".to_string(),
+                        "needs a `body:<region>` material, whose effective mass it takes",
+                    ));
+                }
+                for (k, v) in velocity_m_s.iter().enumerate() {
+                    finite(&f(&format!("body.velocity_m_s[{k}]")), *v)?;
+                }
+            }
+            BodySpec::Fixed => {}
         }
     }
     for (i, ev) in s.timeline.iter().enumerate() {

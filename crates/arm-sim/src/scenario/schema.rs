@@ -85,7 +85,8 @@ pub struct SurfaceSpec {
     /// Orientation as roll, pitch, yaw, rad.
     #[serde(default)]
     pub rpy_rad: [f64; 3],
-    /// Material: `"aluminium"`, `"rubber"`, or a table with its own numbers.
+    /// Material: `"aluminium"`, `"rubber"`, `"body:<region>"` (an ISO/TS 15066 body region, see
+    /// `arm_sim::safety::body`), or a table with its own numbers.
     pub material: MaterialSpec,
     /// Fixed to the world (default) or a free body.
     #[serde(default)]
@@ -119,7 +120,8 @@ pub enum ShapeSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum MaterialSpec {
-    /// A built-in material: `aluminium` (rigid) or `rubber` (compliant).
+    /// A built-in material: `aluminium` (rigid), `rubber` (compliant), or `body:<region>`, the
+    /// effective spring of an ISO/TS 15066 body region (compliant, linear).
     Named(String),
     /// A compliant material given by its numbers.
     Custom(CustomMaterial),
@@ -155,6 +157,15 @@ pub enum BodySpec {
     Free {
         /// Mass, kg.
         mass_kg: f64,
+        /// Initial velocity, m/s.
+        #[serde(default)]
+        velocity_m_s: [f64; 3],
+    },
+    /// A free body with the effective mass of its `body:<region>` material (ISO/TS 15066
+    /// Annex A): the transient-contact case. Gravity does not act on it: the effective mass
+    /// stands for the part of the body a strike moves, which the rest of the body holds up.
+    /// (A fixed surface with a `body:` material is the clamped, quasi-static case.)
+    EffectiveMass {
         /// Initial velocity, m/s.
         #[serde(default)]
         velocity_m_s: [f64; 3],

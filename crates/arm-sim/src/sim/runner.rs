@@ -7,6 +7,7 @@ use crate::log::{
     JointState, JointStates, Quaternion, RunLog, RunStatus, Time, Topic, Vector3,
 };
 use crate::metrics::{ContactMetrics, ContactTrace, JointMetrics, JointTrace};
+use crate::safety::injury::{injury_metrics, InjuryMetrics};
 use crate::scenario::{Action, JointTimeline, LoadedScenario, TimelineEvent};
 use sea_joint::Command;
 use serde::{Deserialize, Serialize};
@@ -49,6 +50,11 @@ pub struct SurfaceResult {
     /// Its contact metrics.
     #[serde(flatten)]
     pub metrics: ContactMetrics,
+    /// Speed at which the arm first pressed into it, m/s: the compliant contact's penetration
+    /// rate at the first step with a force (`None` for rigid surfaces, or if never touched).
+    pub impact_speed_m_s: Option<f64>,
+    /// Injury measures, when the surface is an ISO/TS 15066 body region.
+    pub injury: Option<InjuryMetrics>,
 }
 
 /// Time series of a run, for plots.
@@ -180,6 +186,7 @@ fn run_loop(
     };
     let mut event_counts = vec![[0u32; 4]; world.joints.len()];
     let mut forces = Vec::with_capacity(world.surfaces.len());
+    let mut impact_speed: Vec<Option<f64>> = vec![None; world.surfaces.len()];
     let mut diverged_at = None;
     let mut gravity_ff = Vec::with_capacity(world.joints.len());
     let started = std::time::Instant::now();
@@ -213,6 +220,17 @@ fn run_loop(
         world.surface_forces(&mut forces);
         for (trace, f) in traces.iter_mut().zip(&forces) {
             trace.push(*f);
+        }
+        for (k, surf) in world.surfaces.iter().enumerate() {
+            if impact_speed[k].is_none() && forces[k] > 0.0 {
+                impact_speed[k] = world
+                    .contacts
+                    .samples()
+                    .iter()
+                    .filter(|c| c.surface == surf.collider)
+                    .map(|c| c.penetration_rate_m_s)
+                    .reduce(f64::max);
+            }
         }
         series.time_s.push(t_end);
         let mut runaway = false;
@@ -263,10 +281,16 @@ fn run_loop(
         .surfaces
         .iter()
         .zip(&traces)
-        .map(|(surf, tr)| SurfaceResult {
+        .zip(&impact_speed)
+        .map(|((surf, tr), impact)| SurfaceResult {
             name: surf.name.clone(),
             material: surf.material.name.clone(),
             metrics: tr.metrics(),
+            impact_speed_m_s: *impact,
+            injury: surf
+                .region
+                .as_ref()
+                .map(|r| injury_metrics(r, tr.samples(), dt, surf.mass_kg)),
         })
         .collect();
     let joints: Vec<JointMetrics> = world

@@ -4,6 +4,7 @@
 use super::SimError;
 use crate::contact::{CompliantContacts, Material, MaterialKind};
 use crate::model::{stiff_baseline, stiff_open_loop_baseline, ArmModel, GravityTorques};
+use crate::safety::body::BodyRegion;
 use crate::scenario::{BodySpec, LoadedScenario, MaterialSpec, ShapeSpec, SurfaceSpec};
 use rapier3d::dynamics::{
     CCDSolver, ImpulseJointSet, IntegrationParameters, IslandManager, JointAxis,
@@ -65,6 +66,10 @@ pub struct Surface {
     pub body: RigidBodyHandle,
     /// Its material.
     pub material: Material,
+    /// The ISO/TS 15066 body region it stands for, if its material is `body:<region>`.
+    pub region: Option<BodyRegion>,
+    /// Its mass if it is a free body, kg.
+    pub mass_kg: Option<f64>,
 }
 
 /// One driven joint.
@@ -133,7 +138,20 @@ pub fn pose(xyz: [f64; 3], rpy: [f64; 3]) -> Pose {
     Pose::from_parts(Vec3::new(xyz[0] as f32, xyz[1] as f32, xyz[2] as f32), rot)
 }
 
+/// The body region of a `body:<region>` material (validated when the scenario was loaded).
+fn region_of(s: &SurfaceSpec) -> Option<BodyRegion> {
+    match &s.material {
+        MaterialSpec::Named(n) => n
+            .strip_prefix("body:")
+            .and_then(|r| crate::safety::body::body_region(r).ok()),
+        MaterialSpec::Custom(_) => None,
+    }
+}
+
 fn material_of(s: &SurfaceSpec) -> Material {
+    if let Some(region) = region_of(s) {
+        return region.contact_material();
+    }
     match &s.material {
         MaterialSpec::Named(n) if n == "rubber" => Material::rubber(),
         MaterialSpec::Named(_) => Material::aluminium(),
@@ -294,16 +312,29 @@ impl ArmWorld {
         let mut surfaces = Vec::with_capacity(s.surfaces.len());
         for spec in &s.surfaces {
             let p = pose(spec.position_m, spec.rpy_rad);
-            let rb = match spec.body {
-                BodySpec::Fixed => RigidBodyBuilder::fixed().pose(p).build(),
-                BodySpec::Free { velocity_m_s, .. } => RigidBodyBuilder::dynamic()
-                    .pose(p)
-                    .linvel(Vec3::new(
-                        velocity_m_s[0] as f32,
-                        velocity_m_s[1] as f32,
-                        velocity_m_s[2] as f32,
-                    ))
-                    .build(),
+            let region = region_of(spec);
+            let velocity = |v: [f64; 3]| Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32);
+            let (rb, mass_kg) = match spec.body {
+                BodySpec::Fixed => (RigidBodyBuilder::fixed().pose(p).build(), None),
+                BodySpec::Free {
+                    velocity_m_s,
+                    mass_kg,
+                } => (
+                    RigidBodyBuilder::dynamic()
+                        .pose(p)
+                        .linvel(velocity(velocity_m_s))
+                        .build(),
+                    Some(mass_kg),
+                ),
+                BodySpec::EffectiveMass { velocity_m_s } => (
+                    RigidBodyBuilder::dynamic()
+                        .pose(p)
+                        .linvel(velocity(velocity_m_s))
+                        .gravity_scale(0.0)
+                        .can_sleep(false)
+                        .build(),
+                    region.map(|r| r.effective_mass_kg),
+                ),
             };
             let body = bodies.insert(rb);
             let mut builder = match spec.shape {
@@ -316,8 +347,8 @@ impl ArmWorld {
                     half_height_m,
                 } => ColliderBuilder::cylinder(half_height_m as f32, radius_m as f32),
             };
-            if let BodySpec::Free { mass_kg, .. } = spec.body {
-                builder = builder.mass(mass_kg as f32);
+            if let Some(m) = mass_kg {
+                builder = builder.mass(m as f32);
             }
             let material = material_of(spec);
             let mut collider = builder.build();
@@ -336,6 +367,8 @@ impl ArmWorld {
                 collider,
                 body,
                 material,
+                region,
+                mass_kg,
             });
         }
 

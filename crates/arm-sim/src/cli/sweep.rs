@@ -1,0 +1,177 @@
+//! `arm-sim sweep` and `arm-sim sweep-merge`: a scenario over a parameter grid or random sample,
+//! in parallel, sharded and resumable; the merged table; the safety-envelope report.
+
+use anyhow::Context;
+use arm_sim::output::{create_dir_all, write_file_atomically};
+use arm_sim::sweep::envelope::envelope;
+use arm_sim::sweep::run::param_names;
+use arm_sim::sweep::table::header;
+use arm_sim::sweep::{load_sweep, merge, read_table, run_sweep, write_table, SweepError, Table};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+
+/// Arguments of `arm-sim sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// The sweep file.
+    pub sweep: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Run only shard I of N (0 ≤ I < N): the rows whose id ≡ I mod N. For batch schedulers:
+    /// `--shard $SLURM_ARRAY_TASK_ID/N`.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
+    /// Output folder (default: out/sweep-NAME). Rows already in its table are not run again.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// Arguments of `arm-sim sweep-merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The sweep file the shards ran.
+    pub sweep: PathBuf,
+    /// The shards' tables.
+    #[arg(required = true)]
+    pub shards: Vec<PathBuf>,
+    /// Output folder for results.csv and the envelope report (default: out/sweep-NAME).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+fn parse_shard(s: &str) -> Result<(usize, usize), SweepError> {
+    let bad = || SweepError::Shard(s.to_string());
+    let (i, n) = s.split_once('/').ok_or_else(bad)?;
+    let (i, n): (usize, usize) = (
+        i.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if n == 0 || i >= n {
+        return Err(bad());
+    }
+    Ok((i, n))
+}
+
+fn bar(visible: bool) -> ProgressBar {
+    if !visible {
+        return ProgressBar::hidden();
+    }
+    let b = ProgressBar::new(0);
+    if let Ok(style) = ProgressStyle::with_template(
+        "sweep [{bar:30}] {pos}/{len} runs, {elapsed} elapsed, {eta} left",
+    ) {
+        b.set_style(style.progress_chars("=> "));
+    }
+    b
+}
+
+/// Writes the envelope report of `table` into `dir` and prints its table.
+fn report(sweep: &arm_sim::sweep::LoadedSweep, table: &Table, dir: &Path) -> anyhow::Result<()> {
+    let env = envelope(sweep, table).context("cannot draw the envelope plots")?;
+    for p in &env.plots {
+        write_file_atomically(&dir.join(&p.file_name), p.svg.as_bytes())?;
+    }
+    let md = env.to_markdown();
+    write_file_atomically(
+        &dir.join("envelope.json"),
+        serde_json::to_string_pretty(&env)
+            .context("cannot format the JSON")?
+            .as_bytes(),
+    )?;
+    write_file_atomically(&dir.join("envelope.md"), md.as_bytes())?;
+    println!("{md}");
+    println!(
+        "wrote {}/envelope.md, envelope.json and the plots",
+        dir.display()
+    );
+    Ok(())
+}
+
+/// Runs `arm-sim sweep`.
+pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
+    let sweep = load_sweep(&args.sweep)?;
+    let shard = args.shard.as_deref().map(parse_shard).transpose()?;
+    if args.jobs == Some(0) {
+        return Err(super::UsageError("invalid value 0 for `--jobs`".to_string()).into());
+    }
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("out/sweep-{}", sweep.sweep.name)));
+    // Every row is checked before the folder is made.
+    let rows = arm_sim::sweep::plan(&sweep);
+    for r in &rows {
+        arm_sim::sweep::plan::row_scenario(&sweep, r)?;
+    }
+    create_dir_all(&dir)?;
+    let (index, count) = shard.unwrap_or((0, 1));
+    let table_path = match shard {
+        Some((i, n)) => dir.join(format!("results.shard-{i}-of-{n}.csv")),
+        None => dir.join("results.csv"),
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.jobs.unwrap_or(0))
+        .build()
+        .context("cannot start the worker threads")?;
+    let progress = bar(std::io::stderr().is_terminal());
+    let outcome = pool.install(|| run_sweep(&sweep, &table_path, index, count, &progress))?;
+    progress.finish_and_clear();
+    println!(
+        "sweep {}: {} rows in this shard, {} already done, {} run ({} failed); table {}",
+        sweep.sweep.name,
+        outcome.rows,
+        outcome.skipped,
+        outcome.ran,
+        outcome.failed,
+        table_path.display()
+    );
+    if shard.is_none() {
+        report(&sweep, &outcome.table, &dir)?;
+    } else {
+        println!("merge the shards with `arm-sim sweep-merge` for the envelope report");
+    }
+    Ok(())
+}
+
+/// Runs `arm-sim sweep-merge`.
+pub fn run_merge(args: &MergeArgs) -> anyhow::Result<()> {
+    let sweep = load_sweep(&args.sweep)?;
+    let head = header(&param_names(&sweep));
+    let mut tables = Vec::new();
+    for p in &args.shards {
+        let t = read_table(p)?;
+        if t.header != head {
+            return Err(SweepError::Table {
+                path: p.clone(),
+                message: format!("its columns are not those of `{}`", args.sweep.display()),
+            }
+            .into());
+        }
+        tables.push((p.clone(), t));
+    }
+    let merged = merge(&tables)?;
+    let expected = arm_sim::sweep::plan(&sweep).len();
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("out/sweep-{}", sweep.sweep.name)));
+    create_dir_all(&dir)?;
+    let out = dir.join("results.csv");
+    write_table(&out, &merged)?;
+    println!(
+        "merged {} shards: {} of {} rows{}; table {}",
+        tables.len(),
+        merged.rows.len(),
+        expected,
+        if merged.rows.len() < expected {
+            " (PARTIAL: some rows are missing)"
+        } else {
+            ""
+        },
+        out.display()
+    );
+    report(&sweep, &merged, &dir)
+}

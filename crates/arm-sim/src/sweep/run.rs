@@ -1,0 +1,118 @@
+//! Running a sweep: every row of the (sharded) plan that the results table does not already
+//! hold, in parallel on all cores, each appended to the table as it finishes; then the table
+//! rewritten in id order.
+
+use super::plan::{plan, row_scenario, shard, Row};
+use super::spec::{LoadedSweep, SweepError};
+use super::table::{header, read_table, record, write_table, Appender, Table};
+use crate::sim::{run, RunOptions, Variant};
+use indicatif::ProgressBar;
+use rayon::prelude::*;
+use std::path::Path;
+use std::sync::Mutex;
+
+/// What [`run_sweep`] did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepOutcome {
+    /// Rows in this shard.
+    pub rows: usize,
+    /// Rows already in the table (resumed past).
+    pub skipped: usize,
+    /// Rows run now.
+    pub ran: usize,
+    /// Rows whose run failed (their `status` says why).
+    pub failed: usize,
+    /// The finished table.
+    pub table: Table,
+}
+
+/// The parameter names of `sweep`, in row order.
+pub fn param_names(sweep: &LoadedSweep) -> Vec<String> {
+    let mut names: Vec<String> = sweep.sweep.grid.keys().cloned().collect();
+    if let Some(r) = &sweep.sweep.random {
+        names.extend(r.parameters.keys().cloned());
+    }
+    names
+}
+
+/// Runs the rows of shard `index`/`count` of `sweep` missing from `table_path`, with `bar`
+/// counting them. Every row's scenario is built and checked before any run starts.
+pub fn run_sweep(
+    sweep: &LoadedSweep,
+    table_path: &Path,
+    index: usize,
+    count: usize,
+    bar: &ProgressBar,
+) -> Result<SweepOutcome, SweepError> {
+    let rows = shard(plan(sweep), index, count);
+    let scenarios = rows
+        .iter()
+        .map(|r| row_scenario(sweep, r))
+        .collect::<Result<Vec<_>, _>>()?;
+    let head = header(&param_names(sweep));
+    let existing = if table_path.exists() {
+        let t = read_table(table_path)?;
+        if t.header != head {
+            return Err(SweepError::Table {
+                path: table_path.to_path_buf(),
+                message: "its columns are not this sweep's: resume only with the same sweep file"
+                    .to_string(),
+            });
+        }
+        // Rewrite it without any torn last line, so appends start on a fresh line.
+        write_table(table_path, &t)?;
+        t
+    } else {
+        Table {
+            header: head.clone(),
+            rows: Default::default(),
+        }
+    };
+    let todo: Vec<(&Row, &crate::scenario::LoadedScenario)> = rows
+        .iter()
+        .zip(&scenarios)
+        .filter(|(r, _)| !existing.rows.contains_key(&r.id))
+        .collect();
+    let skipped = rows.len() - todo.len();
+    bar.set_length(todo.len() as u64);
+    let appender = Mutex::new(Appender::open(table_path, &head)?);
+    let failed = Mutex::new(0usize);
+    todo.par_iter()
+        .map(|(row, scenario)| {
+            let opts = RunOptions {
+                variant: row.variant,
+                dt_s: match row.variant {
+                    Variant::Sea => None,
+                    _ => Some(sweep.sweep.stiff_dt_s),
+                },
+                ..RunOptions::default()
+            };
+            let result = run(scenario, &opts).map_err(|e| e.to_string());
+            if result.is_err() {
+                if let Ok(mut f) = failed.lock() {
+                    *f += 1;
+                }
+            }
+            let rec = record(row, &result);
+            let written = appender
+                .lock()
+                .map_err(|_| SweepError::Table {
+                    path: table_path.to_path_buf(),
+                    message: "a worker panicked while writing".to_string(),
+                })?
+                .append(&rec);
+            bar.inc(1);
+            written
+        })
+        .collect::<Result<Vec<()>, SweepError>>()?;
+    drop(appender);
+    let table = read_table(table_path)?;
+    write_table(table_path, &table)?;
+    Ok(SweepOutcome {
+        rows: rows.len(),
+        skipped,
+        ran: todo.len(),
+        failed: failed.into_inner().unwrap_or(0),
+        table,
+    })
+}

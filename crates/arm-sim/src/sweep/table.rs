@@ -1,0 +1,256 @@
+//! The results table: one CSV row per run, written as each run finishes so that an interrupted
+//! sweep keeps what it did; read back to resume (finished ids are skipped), and rewritten in id
+//! order when the sweep completes, so the same sweep always ends with the same file. Merging
+//! shards is reading them all and writing the union in id order.
+
+use super::plan::{value_text, Row};
+use super::spec::SweepError;
+use crate::sim::RunResult;
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::Path;
+
+/// The fixed result columns, after `id`, `variant` and the parameters.
+pub const RESULT_COLUMNS: [&str; 17] = [
+    "status",
+    "stable",
+    "surface",
+    "region",
+    "impact_speed_m_s",
+    "peak_force_n",
+    "impulse_ns",
+    "bounces",
+    "applicable_limit_n",
+    "peak_force_ratio",
+    "within_limits",
+    "transferred_energy_j",
+    "hic15",
+    "hic36",
+    "peak_gearbox_torque_nm",
+    "gearbox_rating_ratio",
+    "yield_ratio",
+];
+
+/// The header of a sweep's table.
+pub fn header(param_names: &[String]) -> Vec<String> {
+    let mut h = vec!["id".to_string(), "variant".to_string()];
+    h.extend(param_names.iter().cloned());
+    h.extend(RESULT_COLUMNS.iter().map(|c| (*c).to_string()));
+    h
+}
+
+fn num(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x}")
+    } else if x.is_nan() {
+        String::new()
+    } else if x > 0.0 {
+        "inf".to_string()
+    } else {
+        "-inf".to_string()
+    }
+}
+
+fn opt(x: Option<f64>) -> String {
+    x.map(num).unwrap_or_default()
+}
+
+/// The table row of `row`'s run (`Err` text: the run failed, and why).
+pub fn record(row: &Row, result: &Result<RunResult, String>) -> Vec<String> {
+    let mut r = vec![row.id.to_string(), row.variant.file_label().to_string()];
+    r.extend(row.params.iter().map(|(_, v)| value_text(v)));
+    match result {
+        Err(e) => {
+            r.push(format!("error: {e}"));
+            r.extend(std::iter::repeat_n(String::new(), RESULT_COLUMNS.len() - 1));
+        }
+        Ok(res) => {
+            // The surface reported: the first body region, else the first surface.
+            let surf = res
+                .contacts
+                .iter()
+                .find(|c| c.injury.is_some())
+                .or(res.contacts.first());
+            let max = |f: &dyn Fn(&crate::metrics::JointMetrics) -> f64| {
+                res.joints.iter().map(f).fold(0.0f64, f64::max)
+            };
+            r.push(if res.diverged_at_s.is_some() {
+                "diverged".to_string()
+            } else {
+                "ok".to_string()
+            });
+            r.push(res.stable.to_string());
+            r.push(surf.map(|s| s.name.clone()).unwrap_or_default());
+            let inj = surf.and_then(|s| s.injury.as_ref());
+            r.push(inj.map(|i| i.region.clone()).unwrap_or_default());
+            r.push(opt(surf.and_then(|s| s.impact_speed_m_s)));
+            r.push(opt(surf.map(|s| s.metrics.peak_force_n)));
+            r.push(opt(surf.map(|s| s.metrics.impulse_ns)));
+            r.push(
+                surf.map(|s| s.metrics.bounces.to_string())
+                    .unwrap_or_default(),
+            );
+            r.push(opt(inj.and_then(|i| i.applicable_limit_n)));
+            r.push(opt(inj.map(|i| i.peak_force_ratio)));
+            r.push(inj.map(|i| i.within_limits.to_string()).unwrap_or_default());
+            r.push(opt(inj.map(|i| i.transferred_energy_j)));
+            r.push(opt(inj.and_then(|i| i.hic15)));
+            r.push(opt(inj.and_then(|i| i.hic36)));
+            r.push(num(max(&|j| j.peak_gearbox_torque_nm)));
+            r.push(num(max(&|j| j.gearbox_rating_ratio)));
+            r.push(num(max(&|j| j.yield_ratio)));
+        }
+    }
+    r
+}
+
+/// A table read back: its header and its rows by id.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Table {
+    /// Column names.
+    pub header: Vec<String>,
+    /// Rows by id.
+    pub rows: BTreeMap<usize, Vec<String>>,
+}
+
+impl Table {
+    /// The index of column `name`.
+    pub fn column(&self, name: &str) -> Option<usize> {
+        self.header.iter().position(|h| h == name)
+    }
+}
+
+fn table_err(path: &Path, message: impl Into<String>) -> SweepError {
+    SweepError::Table {
+        path: path.to_path_buf(),
+        message: message.into(),
+    }
+}
+
+/// Reads a table. A last line cut short (a run killed while writing it) is dropped; any other
+/// malformed line is an error.
+pub fn read_table(path: &Path) -> Result<Table, SweepError> {
+    let text = std::fs::read_to_string(path).map_err(|e| table_err(path, e.to_string()))?;
+    // Only a final line without its newline can be a torn write.
+    let complete = match text.rfind('\n') {
+        Some(i) if i + 1 < text.len() => &text[..=i],
+        _ => &text[..],
+    };
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(true)
+        .from_reader(complete.as_bytes());
+    let header: Vec<String> = reader
+        .headers()
+        .map_err(|e| table_err(path, e.to_string()))?
+        .iter()
+        .map(str::to_string)
+        .collect();
+    if header.first().map(String::as_str) != Some("id") {
+        return Err(table_err(path, "not a sweep table (no `id` column first)"));
+    }
+    let mut rows = BTreeMap::new();
+    for (n, rec) in reader.records().enumerate() {
+        let rec = rec.map_err(|e| table_err(path, format!("line {}: {e}", n + 2)))?;
+        let fields: Vec<String> = rec.iter().map(str::to_string).collect();
+        let id: usize = fields[0]
+            .parse()
+            .map_err(|_| table_err(path, format!("line {}: id `{}`", n + 2, fields[0])))?;
+        rows.insert(id, fields);
+    }
+    Ok(Table { header, rows })
+}
+
+/// Writes `table` to `path` in id order, whole or not at all.
+pub fn write_table(path: &Path, table: &Table) -> Result<(), SweepError> {
+    let mut w = csv::WriterBuilder::new().from_writer(Vec::new());
+    w.write_record(&table.header)
+        .map_err(|e| table_err(path, e.to_string()))?;
+    for r in table.rows.values() {
+        w.write_record(r)
+            .map_err(|e| table_err(path, e.to_string()))?;
+    }
+    let bytes = w.into_inner().map_err(|e| table_err(path, e.to_string()))?;
+    crate::output::write_file_atomically(path, &bytes).map_err(|e| table_err(path, e.to_string()))
+}
+
+/// Appends rows to a table file as they finish (the header first if the file is new).
+#[derive(Debug)]
+pub struct Appender {
+    file: std::fs::File,
+    path: std::path::PathBuf,
+}
+
+impl Appender {
+    /// Opens `path` for appending, writing `header` if it is empty.
+    pub fn open(path: &Path, header: &[String]) -> Result<Self, SweepError> {
+        let mut file = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(path)
+            .map_err(|e| table_err(path, e.to_string()))?;
+        let empty = file
+            .metadata()
+            .map_err(|e| table_err(path, e.to_string()))?
+            .len()
+            == 0;
+        if empty {
+            let line = csv_line(header).map_err(|e| table_err(path, e))?;
+            file.write_all(&line)
+                .map_err(|e| table_err(path, e.to_string()))?;
+        }
+        Ok(Self {
+            file,
+            path: path.to_path_buf(),
+        })
+    }
+
+    /// Appends one row and flushes it to the file.
+    pub fn append(&mut self, record: &[String]) -> Result<(), SweepError> {
+        let line = csv_line(record).map_err(|e| table_err(&self.path, e))?;
+        self.file
+            .write_all(&line)
+            .and_then(|()| self.file.flush())
+            .map_err(|e| table_err(&self.path, e.to_string()))
+    }
+}
+
+fn csv_line(fields: &[String]) -> Result<Vec<u8>, String> {
+    let mut w = csv::WriterBuilder::new().from_writer(Vec::new());
+    w.write_record(fields).map_err(|e| e.to_string())?;
+    w.into_inner().map_err(|e| e.to_string())
+}
+
+/// The union of `tables` (shards of one sweep): the headers must agree, and a row present in
+/// several must be identical in each.
+pub fn merge(tables: &[(std::path::PathBuf, Table)]) -> Result<Table, SweepError> {
+    let Some((first_path, first)) = tables.first() else {
+        return Ok(Table::default());
+    };
+    let mut out = Table {
+        header: first.header.clone(),
+        rows: BTreeMap::new(),
+    };
+    for (path, t) in tables {
+        if t.header != out.header {
+            return Err(table_err(
+                path,
+                format!(
+                    "its columns differ from those of `{}`",
+                    first_path.display()
+                ),
+            ));
+        }
+        for (id, r) in &t.rows {
+            if let Some(prev) = out.rows.get(id) {
+                if prev != r {
+                    return Err(table_err(
+                        path,
+                        format!("row {id} differs from another shard's"),
+                    ));
+                }
+            }
+            out.rows.insert(*id, r.clone());
+        }
+    }
+    Ok(out)
+}
