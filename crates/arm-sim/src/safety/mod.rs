@@ -6,7 +6,7 @@
 //! - [`body`]: the twelve body regions of ISO/TS 15066 Annex A (permissible quasi-static and
 //!   transient forces, effective stiffness and mass), the speed and force of a linear-spring
 //!   collision with each, and a compliant contact [`Material`](crate::contact::Material) for each.
-//! - [`hic`]: the Head Injury Criterion (HIC15, HIC36) of a sampled acceleration pulse.
+//! - [`hic`](mod@hic): the Head Injury Criterion (HIC15, HIC36) of a sampled acceleration pulse.
 //!
 //! Units: SI throughout (N, N/m, kg, m/s, J, s), except acceleration for HIC, which is in g as
 //! the criterion is defined.

@@ -238,8 +238,35 @@ pub fn envelope(sweep: &LoadedSweep, table: &Table) -> Result<Envelope, PlotErro
                     .collect(),
             })?,
         });
+        // Poses as numbers when they are numbers, else by their order.
+        let poses: Vec<String> = {
+            let mut v: Vec<String> = points.iter().map(|p| p.pose.clone()).collect();
+            v.sort();
+            v.dedup();
+            v
+        };
+        let numeric = poses.iter().all(|p| p.parse::<f64>().is_ok());
+        let pose_label = if numeric {
+            pose_param.clone().unwrap_or_else(|| "pose".to_string())
+        } else {
+            format!(
+                "pose ({})",
+                poses
+                    .iter()
+                    .enumerate()
+                    .map(|(i, p)| format!("{i} = {p}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        };
         for v in &variants {
-            let pose_y = |p: &Point| p.pose.parse::<f64>().unwrap_or(0.0);
+            let pose_y = |p: &Point| {
+                if numeric {
+                    p.pose.parse::<f64>().unwrap_or(0.0)
+                } else {
+                    poses.iter().position(|q| q == &p.pose).unwrap_or(0) as f64
+                }
+            };
             let pick = |pass: bool| -> Vec<(f64, f64)> {
                 points
                     .iter()
@@ -253,7 +280,7 @@ pub fn envelope(sweep: &LoadedSweep, table: &Table) -> Result<Envelope, PlotErro
                 svg: render_xy(&XyPlot {
                     title: format!("Within the ISO/TS 15066 limit? {region}, {v}"),
                     x_label: "impact speed, m/s".to_string(),
-                    y_label: pose_param.clone().unwrap_or_else(|| "pose".to_string()),
+                    y_label: pose_label.clone(),
                     series: vec![
                         XySeries {
                             label: "within".to_string(),
@@ -319,6 +346,9 @@ impl Envelope {
              the ISO/TS 15066 permissible force (transient for a free body region, quasi-static \
              for a clamped one), per region, pose and actuator, next to the standard's closed \
              form v_max = F_max/√(μ·k).\n\n\
+             ≥: every speed tried was within the limit; <: none was (for the head, ISO/TS 15066 \
+             permits no transient contact). \"gearbox / rating within\": the largest peak gearbox \
+             torque over its intermittent rating among the runs within the limit.\n\n\
              | region | pose | variant | runs | envelope speed (m/s) | closed form v_max (m/s) | \
              sim / closed form | limit (N) | gearbox / rating within |\n\
              |---|---|---|---|---|---|---|---|---|\n",
@@ -330,13 +360,23 @@ impl Envelope {
                 Bound::AtLeast => format!("≥ {:.3}", r.speed_m_s),
                 Bound::Below => format!("< {:.3}", r.speed_m_s),
             };
+            let prefix = match r.bound {
+                Bound::Crossing => "",
+                Bound::AtLeast => "≥ ",
+                Bound::Below => "< ",
+            };
             let (cf, ratio) = match r.closed_form_m_s {
-                Some(v) => (format!("{v:.3}"), format!("{:.3}", r.speed_m_s / v)),
+                Some(v) => (format!("{v:.3}"), format!("{prefix}{:.3}", r.speed_m_s / v)),
                 None => ("—".to_string(), "—".to_string()),
             };
+            let limit = if r.limit_n.is_finite() {
+                format!("{}", r.limit_n)
+            } else {
+                "none permitted".to_string()
+            };
             out.push_str(&format!(
-                "| {} | {} | {} | {} | {speed} | {cf} | {ratio} | {} | {:.2} |\n",
-                r.region, r.pose, r.variant, r.runs, r.limit_n, r.gearbox_ratio_within
+                "| {} | {} | {} | {} | {speed} | {cf} | {ratio} | {limit} | {:.2} |\n",
+                r.region, r.pose, r.variant, r.runs, r.gearbox_ratio_within
             ));
         }
         out.push('\n');
