@@ -141,6 +141,30 @@ fn resolve(path: &Path, joint: &str, entry: Entry) -> Result<ActuatorParams, Mod
     Ok(params)
 }
 
+/// `params` with the fields of `overrides` replaced (nested tables by their dotted paths, as an
+/// actuator table's `override`), validated. The error says which field and why.
+pub fn apply_override(
+    params: &ActuatorParams,
+    overrides: &toml::Table,
+    prefix: &str,
+) -> Result<ActuatorParams, String> {
+    let mut table = toml::Table::try_from(params).map_err(|e| e.to_string())?;
+    let bad = |m: String| ModelError::InvalidActuatorEntry {
+        path: PathBuf::new(),
+        joint: String::new(),
+        message: m,
+    };
+    merge(&mut table, overrides.clone(), prefix, &bad).map_err(|e| match e {
+        ModelError::InvalidActuatorEntry { message, .. } => message,
+        other => other.to_string(),
+    })?;
+    let p: ActuatorParams = table
+        .try_into()
+        .map_err(|e: toml::de::Error| format!("not an actuator description: {e}"))?;
+    p.validate().map_err(|e| format!("{prefix}.{e}"))?;
+    Ok(p)
+}
+
 /// Merges `overrides` into `base`, table by table. A key `base` lacks is an error naming its
 /// dotted path (`prefix.key`), as is replacing a table by a value or a value by a table.
 fn merge(

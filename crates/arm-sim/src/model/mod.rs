@@ -24,7 +24,7 @@
 //!
 //! The model is `models/cog_arm.urdf`: see `models/README.md` for its numbers and choices.
 
-mod actuators;
+pub mod actuators;
 mod baseline;
 mod error;
 mod kinematics;

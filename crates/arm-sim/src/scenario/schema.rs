@@ -62,6 +62,12 @@ pub struct ArmSpec {
     /// Initial joint angles by joint name, rad (others start at 0).
     #[serde(default)]
     pub initial_pose_rad: BTreeMap<String, f64>,
+    /// Fields replaced in every joint's actuator, by their dotted paths in `ActuatorParams` (as
+    /// an actuator table's `override`: `[arm.actuator_override.controller.pid] kp = 3.0`).
+    /// Applied before a stiff baseline is derived, so the baseline shares the gains. What a
+    /// sweep varies to study controller gains.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub actuator_override: Option<toml::Table>,
     /// Whether position commands carry a gravity-compensation feed-forward (computed from the
     /// model at the measured pose), and the springs start pre-twisted to hold the initial pose.
     #[serde(default = "default_true")]

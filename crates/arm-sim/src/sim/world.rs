@@ -3,6 +3,7 @@
 
 use super::SimError;
 use crate::contact::{CompliantContacts, Material, MaterialKind};
+use crate::model::actuators::apply_override;
 use crate::model::{stiff_baseline, stiff_open_loop_baseline, ArmModel, GravityTorques};
 use crate::safety::body::BodyRegion;
 use crate::scenario::{BodySpec, LoadedScenario, MaterialSpec, ShapeSpec, SurfaceSpec};
@@ -173,6 +174,19 @@ impl ArmWorld {
         let s = &scenario.scenario;
         let urdf = scenario.urdf_path();
         let mut model = ArmModel::load(&urdf)?;
+        if let Some(ov) = &s.arm.actuator_override {
+            for j in &mut model.joints {
+                j.actuator =
+                    apply_override(&j.actuator, ov, "arm.actuator_override").map_err(|reason| {
+                        SimError::Scenario(Box::new(crate::scenario::ScenarioError::Invalid {
+                            path: scenario.path.clone(),
+                            field: format!("arm.actuator_override (joint `{}`)", j.name),
+                            value: toml::Value::Table(ov.clone()).to_string(),
+                            reason,
+                        }))
+                    })?;
+            }
+        }
         match variant {
             Variant::Sea => {}
             Variant::Stiff => model = model.with_actuators(stiff_baseline),
