@@ -43,7 +43,9 @@ fn series(label: &str, freqs: &[f64], response: Vec<Complex64>) -> BodeSeries {
 }
 
 fn fit_json(f: &SecondOrderFit) -> serde_json::Value {
+    let poles: Vec<[f64; 2]> = f.poles().iter().map(|p| [p.re, p.im]).collect();
     json!({
+        "poles_rad_s": poles,
         "numerator": f.numerator,
         "c": f.c, "d": f.d, "a1": f.a1, "a0": f.a0,
         "natural_frequency_rad_s": f.natural_frequency_rad_s,
