@@ -231,6 +231,54 @@ fn render_table(s: &Summary) -> String {
                 .collect(),
         ));
     }
+    for (i, c) in s.sea.contacts.iter().enumerate() {
+        if c.injury.is_none() {
+            continue;
+        }
+        let get = |r: &RunResult| r.contacts.get(i).cloned();
+        let name = &c.name;
+        rows.push((
+            format!("{name}: impact speed (m/s)"),
+            runs.iter()
+                .map(|r| fmt_opt(get(r).and_then(|x| x.impact_speed_m_s), 3))
+                .collect(),
+        ));
+        rows.push((
+            format!("{name}: peak / permissible force (ISO/TS 15066)"),
+            runs.iter()
+                .map(|r| {
+                    get(r).and_then(|x| x.injury).map_or("—".into(), |inj| {
+                        let verdict = if inj.within_limits { "within" } else { "OVER" };
+                        match inj.applicable_limit_n {
+                            Some(l) => format!("{:.2} of {l} N, {verdict}", inj.peak_force_ratio),
+                            None => format!("no contact permitted, {verdict}"),
+                        }
+                    })
+                })
+                .collect(),
+        ));
+        rows.push((
+            format!("{name}: transferred energy (J)"),
+            runs.iter()
+                .map(|r| {
+                    fmt_opt(
+                        get(r)
+                            .and_then(|x| x.injury)
+                            .map(|i| i.transferred_energy_j),
+                        3,
+                    )
+                })
+                .collect(),
+        ));
+        if c.injury.as_ref().is_some_and(|i| i.hic15.is_some()) {
+            rows.push((
+                format!("{name}: HIC15"),
+                runs.iter()
+                    .map(|r| fmt_opt(get(r).and_then(|x| x.injury).and_then(|i| i.hic15), 2))
+                    .collect(),
+            ));
+        }
+    }
     for (i, j) in s.sea.joints.iter().enumerate() {
         let get = |r: &RunResult| r.joints.get(i).cloned();
         rows.push((
