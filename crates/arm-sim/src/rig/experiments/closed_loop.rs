@@ -3,8 +3,8 @@
 //! impedance against K_ff (6.5).
 
 use super::{
-    linear_assumptions, run_sweeps, sig3, Comparison, Experiment, ExperimentOutput, RigContext,
-    SweepSpec, SWEEP_RANGE_RAD_S,
+    bode_series, linear_assumptions, run_sweeps, sig3, sweep_json, Comparison, Experiment,
+    ExperimentOutput, RigContext, SweepSpec, SWEEP_RANGE_RAD_S,
 };
 use crate::plot::{render_bode, BodePlot, BodeSeries, LegendCorner};
 use crate::report::RenderedPlot;
@@ -72,22 +72,6 @@ fn nearest(freqs: &[f64], w: f64) -> usize {
         .enumerate()
         .min_by(|a, b| (a.1 / w).ln().abs().total_cmp(&(b.1 / w).ln().abs()))
         .map_or(0, |(i, _)| i)
-}
-
-fn series(label: String, freqs: &[f64], response: Vec<Complex64>) -> BodeSeries {
-    BodeSeries {
-        label,
-        frequencies_rad_s: freqs.to_vec(),
-        response,
-    }
-}
-
-fn sweep_json(freqs: &[f64], g: &[Complex64]) -> serde_json::Value {
-    json!({
-        "frequency_rad_s": freqs,
-        "magnitude": g.iter().map(|z| z.norm()).collect::<Vec<_>>(),
-        "phase_deg": g.iter().map(|z| z.arg().to_degrees()).collect::<Vec<_>>(),
-    })
 }
 
 /// A closed-loop run: label, actuator, torque bias, target amplitude.
@@ -303,16 +287,24 @@ pub fn closed_loop(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     let mut fs: Vec<BodeSeries> = runs
         .iter()
         .zip(&force)
-        .map(|(r, g)| series(format!("simulation, {}", r.label), &freqs, g.clone()))
+        .map(|(r, g)| bode_series(format!("simulation, {}", r.label), &freqs, g.clone()))
         .collect();
-    fs.push(series("linear prediction".to_string(), &dense, pred_force));
+    fs.push(bode_series(
+        "linear prediction".to_string(),
+        &dense,
+        pred_force,
+    ));
     let mut zs: Vec<BodeSeries> = runs
         .iter()
         .zip(&imp)
-        .map(|(r, z)| series(format!("simulation, {}", r.label), &freqs, z.clone()))
+        .map(|(r, z)| bode_series(format!("simulation, {}", r.label), &freqs, z.clone()))
         .collect();
-    zs.push(series("linear prediction".to_string(), &dense, pred_imp));
-    zs.push(series(
+    zs.push(bode_series(
+        "linear prediction".to_string(),
+        &dense,
+        pred_imp,
+    ));
+    zs.push(bode_series(
         "open loop, unpowered (eq 3.5)".to_string(),
         &dense,
         open_imp,
@@ -476,10 +468,10 @@ pub fn kff(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         .iter()
         .zip(&imp)
         .take(k)
-        .map(|(c, z)| series(format!("simulation, K_ff = {}", c.1), &freqs, z.clone()))
+        .map(|(c, z)| bode_series(format!("simulation, K_ff = {}", c.1), &freqs, z.clone()))
         .collect();
     for (c, m) in cases.iter().zip(&models).take(k) {
-        zs.push(series(
+        zs.push(bode_series(
             format!("linear, K_ff = {}", c.1),
             &dense,
             dense.iter().map(|&w| m.impedance_closed_loop(w)).collect(),

@@ -3,8 +3,8 @@
 //! `T_l/θ_l` (motor unpowered, output moved by the position motor, eq 6.3).
 
 use super::{
-    peak, run_sweeps, sig3, standard_variants, Comparison, Experiment, ExperimentOutput,
-    RigContext, SWEEP_RANGE_RAD_S,
+    bode_series, peak, run_sweeps, sig3, standard_variants, sweep_json, Comparison, Experiment,
+    ExperimentOutput, RigContext, SWEEP_RANGE_RAD_S,
 };
 use crate::plot::{render_bode, BodePlot, BodeSeries, LegendCorner};
 use crate::report::RenderedPlot;
@@ -34,14 +34,6 @@ fn unpowered(p: &ActuatorParams) -> LinearModel {
     LinearModel::from_params(&q)
 }
 
-fn series(label: &str, freqs: &[f64], response: Vec<Complex64>) -> BodeSeries {
-    BodeSeries {
-        label: label.to_string(),
-        frequencies_rad_s: freqs.to_vec(),
-        response,
-    }
-}
-
 fn fit_json(f: &SecondOrderFit) -> serde_json::Value {
     let poles: Vec<[f64; 2]> = f.poles().iter().map(|p| [p.re, p.im]).collect();
     json!({
@@ -57,14 +49,6 @@ fn fit_json(f: &SecondOrderFit) -> serde_json::Value {
 fn peak_json(freqs: &[f64], g: &[Complex64]) -> serde_json::Value {
     let (w, m) = peak(freqs, g);
     json!({"frequency_rad_s": w, "magnitude": m})
-}
-
-fn sweep_json(freqs: &[f64], g: &[Complex64]) -> serde_json::Value {
-    json!({
-        "frequency_rad_s": freqs,
-        "magnitude": g.iter().map(|z| z.norm()).collect::<Vec<_>>(),
-        "phase_deg": g.iter().map(|z| z.arg().to_degrees()).collect::<Vec<_>>(),
-    })
 }
 
 /// Why the full actuator's fit departs from the linear one, as separate probes (each
@@ -202,14 +186,14 @@ pub fn identify_force(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     let mut plot_series: Vec<BodeSeries> = variants
         .iter()
         .zip(&responses)
-        .map(|(v, g)| series(&format!("simulation, {}", v.label), &freqs, g.clone()))
+        .map(|(v, g)| bode_series(&format!("simulation, {}", v.label), &freqs, g.clone()))
         .collect();
-    plot_series.push(series(
+    plot_series.push(bode_series(
         "fit (linear assumptions)",
         &dense,
         dense.iter().map(|&w| lin.response(w)).collect(),
     ));
-    plot_series.push(series(
+    plot_series.push(bode_series(
         "thesis eq 6.1 (scaled to motor torque)",
         &dense,
         dense.iter().map(|&w| thesis_model.response(w)).collect(),
@@ -364,14 +348,14 @@ pub fn identify_impedance(ctx: &RigContext) -> Result<ExperimentOutput, RigError
     let mut plot_series: Vec<BodeSeries> = variants
         .iter()
         .zip(&responses)
-        .map(|(v, z)| series(&format!("simulation, {}", v.label), &freqs, z.clone()))
+        .map(|(v, z)| bode_series(&format!("simulation, {}", v.label), &freqs, z.clone()))
         .collect();
-    plot_series.push(series(
+    plot_series.push(bode_series(
         "fit with s term (linear assumptions)",
         &dense,
         dense.iter().map(|&w| lin_d.response(w)).collect(),
     ));
-    plot_series.push(series(
+    plot_series.push(bode_series(
         "thesis eq 6.3",
         &dense,
         dense.iter().map(|&w| thesis.as_fit().response(w)).collect(),

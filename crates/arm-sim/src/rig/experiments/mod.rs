@@ -261,6 +261,28 @@ pub fn run_experiment(
     Ok(out)
 }
 
+/// A Bode-plot series.
+pub(crate) fn bode_series(
+    label: impl Into<String>,
+    freqs: &[f64],
+    response: Vec<num_complex::Complex64>,
+) -> crate::plot::BodeSeries {
+    crate::plot::BodeSeries {
+        label: label.into(),
+        frequencies_rad_s: freqs.to_vec(),
+        response,
+    }
+}
+
+/// A sweep's responses as JSON: frequencies, magnitudes, phases in degrees.
+pub(crate) fn sweep_json(freqs: &[f64], g: &[num_complex::Complex64]) -> serde_json::Value {
+    serde_json::json!({
+        "frequency_rad_s": freqs,
+        "magnitude": g.iter().map(|z| z.norm()).collect::<Vec<_>>(),
+        "phase_deg": g.iter().map(|z| z.arg().to_degrees()).collect::<Vec<_>>(),
+    })
+}
+
 /// `x` with 3 significant figures.
 pub(crate) fn sig3(x: f64) -> String {
     crate::table::sig(x, 3)
