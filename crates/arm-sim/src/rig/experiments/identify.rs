@@ -186,7 +186,7 @@ pub fn identify_force(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     let mut plot_series: Vec<BodeSeries> = variants
         .iter()
         .zip(&responses)
-        .map(|(v, g)| bode_series(&format!("simulation, {}", v.label), &freqs, g.clone()))
+        .map(|(v, g)| bode_series(format!("simulation, {}", v.label), &freqs, g.clone()))
         .collect();
     plot_series.push(bode_series(
         "fit (linear assumptions)",
@@ -348,7 +348,7 @@ pub fn identify_impedance(ctx: &RigContext) -> Result<ExperimentOutput, RigError
     let mut plot_series: Vec<BodeSeries> = variants
         .iter()
         .zip(&responses)
-        .map(|(v, z)| bode_series(&format!("simulation, {}", v.label), &freqs, z.clone()))
+        .map(|(v, z)| bode_series(format!("simulation, {}", v.label), &freqs, z.clone()))
         .collect();
     plot_series.push(bode_series(
         "fit with s term (linear assumptions)",
