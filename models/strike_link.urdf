@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!--
   strike_link.urdf: one SEA joint swinging a forearm-and-hand link, for collision-safety studies
-  (scenarios/strike_link_body.toml and the sweeps built on it). It is cog_arm.urdf's elbow with
+  (scenarios/sweeps/strike_link_body.toml and the sweeps built on it). It is cog_arm.urdf's elbow with
   everything beyond it held rigid: the same masses and lengths, so the same load inertia
   (1.62e-2 kg·m², the elbow_pitch row of models/README.md) and the same position-loop gains.
 

@@ -8,7 +8,7 @@ use std::path::Path;
 
 fn sweep_with(dir: &Path, body: &str) -> String {
     let scenario =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/strike_link_body.toml");
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/sweeps/strike_link_body.toml");
     let text = format!(
         "name = \"bad\"\nscenario = \"{}\"\n{body}\n",
         scenario.display()

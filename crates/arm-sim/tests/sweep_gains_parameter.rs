@@ -12,11 +12,11 @@ fn sweeping_the_torque_loop_gain_changes_the_strike() {
     let dir = tempfile::tempdir().expect("temp dir");
     let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models");
     let base = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/strike_link_body.toml"),
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/sweeps/strike_link_body.toml"),
     )
     .expect("read the shipped scenario")
     .replace(
-        "urdf = \"../models/strike_link.urdf\"",
+        "urdf = \"../../models/strike_link.urdf\"",
         &format!("urdf = \"{}\"", models.join("strike_link.urdf").display()),
     );
     // The override table goes right after the [arm] block (the preset's own gain, so the base

@@ -7,7 +7,7 @@ use std::path::Path;
 
 fn write(dir: &Path, seed: u64) -> std::path::PathBuf {
     let scenario =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/strike_link_body.toml");
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/sweeps/strike_link_body.toml");
     let text = format!(
         "name = \"random\"\nscenario = \"{}\"\nvariants = [\"sea\", \"stiff\"]\n\n[random]\n\
          samples = 20\nseed = {seed}\n\

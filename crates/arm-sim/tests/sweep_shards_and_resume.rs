@@ -14,7 +14,7 @@ fn sweep_file(dir: &Path) -> PathBuf {
         "name = \"small\"\nscenario = \"{}\"\nvariants = [\"sea\"]\n\n[grid]\n\
          \"timeline[0].action.speed_rad_s\" = [1.0, 2.0, 3.0]\n\
          \"surfaces[0].material\" = [\"body:chest\", \"body:hand_fingers\"]\n",
-        scenarios.join("strike_link_body.toml").display()
+        scenarios.join("sweeps/strike_link_body.toml").display()
     );
     let path = dir.join("small.toml");
     std::fs::write(&path, text).expect("write sweep file");

@@ -58,6 +58,8 @@ pub struct EnvelopeRow {
 pub struct Envelope {
     /// The sweep's name.
     pub sweep: String,
+    /// The parameter whose values are the poses, if any.
+    pub pose_parameter: Option<String>,
     /// One row per group.
     pub rows: Vec<EnvelopeRow>,
     /// Plots.
@@ -333,6 +335,7 @@ pub fn envelope(sweep: &LoadedSweep, table: &Table) -> Result<Envelope, PlotErro
     }
     Ok(Envelope {
         sweep: sweep.sweep.name.clone(),
+        pose_parameter: pose_param.clone(),
         rows,
         plots,
     })
@@ -345,7 +348,8 @@ impl Envelope {
             "# Safety envelope: {}\n\nLargest impact speed whose peak contact force stays within \
              the ISO/TS 15066 permissible force (transient for a free body region, quasi-static \
              for a clamped one), per region, pose and actuator, next to the standard's closed \
-             form v_max = F_max/√(μ·k).\n\n\
+             form v_max = F_max/√(μ·k), μ = (1/m_H + 1/m_R)⁻¹ for a free region and μ = m_R \
+             for a clamped one, with m_R the sweep file's `robot_effective_mass_kg`.\n\n\
              ≥: every speed tried was within the limit; <: none was (for the head, ISO/TS 15066 \
              permits no transient contact). \"gearbox / rating within\": the largest peak gearbox \
              torque over its intermittent rating among the runs within the limit.\n\n\
@@ -354,6 +358,15 @@ impl Envelope {
              |---|---|---|---|---|---|---|---|---|\n",
             self.sweep
         );
+        if let Some(p) = &self.pose_parameter {
+            out.insert_str(
+                out.find("| region |").unwrap_or(out.len()),
+                &format!(
+                    "\"pose\": the value of the sweep parameter `{p}` (for a body kind: \
+                     `effective_mass` = free, `fixed` = clamped).\n\n"
+                ),
+            );
+        }
         for r in &self.rows {
             let speed = match r.bound {
                 Bound::Crossing => format!("{:.3}", r.speed_m_s),
