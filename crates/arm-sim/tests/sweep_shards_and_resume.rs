@@ -1,6 +1,7 @@
 //! A sweep's table does not depend on how it was run: shards merged equal the unsharded run row
-//! for row, and a sweep killed half-way (its table holding some rows and a torn last line) and
-//! resumed ends with the same table, having run only the missing rows.
+//! for row, and a sweep killed half-way (its `TABLE.partial` holding some rows and a torn last
+//! line, no `TABLE` yet) and resumed ends with the same table, having run only the missing
+//! rows, and without the partial file.
 
 use arm_sim::sweep::{load_sweep, merge, read_table, run_sweep, Table};
 use indicatif::ProgressBar;
@@ -46,8 +47,9 @@ fn shards_merge_to_the_unsharded_table_and_resume_continues_it() {
         "shards merged must equal the unsharded table"
     );
 
-    // Killed half-way: two rows written, a third cut off mid-line.
-    let partial = dir.path().join("partial.csv");
+    // Killed half-way: two rows written to the unfinished table, a third cut off mid-line.
+    let resumed_table = dir.path().join("resumed.csv");
+    let partial = arm_sim::sweep::run::partial_path(&resumed_table);
     let text = std::fs::read_to_string(dir.path().join("whole.csv")).expect("read");
     let lines: Vec<&str> = text.lines().collect();
     let mut f = std::fs::File::create(&partial).expect("create");
@@ -57,7 +59,11 @@ fn shards_merge_to_the_unsharded_table_and_resume_continues_it() {
     let before = read_table(&partial).expect("a torn last line is dropped");
     assert_eq!(before.rows.len(), 2);
     let s = load_sweep(&sweep).expect("loads");
-    let resumed = run_sweep(&s, &partial, 0, 1, &ProgressBar::hidden()).expect("resumes");
+    assert!(
+        !resumed_table.exists(),
+        "an unfinished sweep has no finished table"
+    );
+    let resumed = run_sweep(&s, &resumed_table, 0, 1, &ProgressBar::hidden()).expect("resumes");
     assert_eq!(resumed.skipped, 2);
     assert_eq!(resumed.ran, 4);
     assert_eq!(
@@ -65,8 +71,12 @@ fn shards_merge_to_the_unsharded_table_and_resume_continues_it() {
         "resumed table must equal the uninterrupted one"
     );
     assert_eq!(
-        std::fs::read_to_string(&partial).expect("read"),
+        std::fs::read_to_string(&resumed_table).expect("read"),
         text,
         "the file itself ends identical"
+    );
+    assert!(
+        !partial.exists(),
+        "the partial file is gone once the table is whole"
     );
 }

@@ -1,6 +1,8 @@
 //! Running a sweep: every row of the (sharded) plan that the results table does not already
-//! hold, in parallel on all cores, each appended to the table as it finishes; then the table
-//! rewritten in id order.
+//! hold, in parallel on all cores. While it runs, rows are appended as they finish to
+//! `TABLE.partial` (so an interrupted sweep keeps them, and its table is plainly marked
+//! unfinished); when every row is done the table is written whole to `TABLE`, in id order, and
+//! the partial file removed. A resumed sweep reads both.
 
 use super::plan::{plan, row_scenario, shard, Row};
 use super::spec::{LoadedSweep, SweepError};
@@ -24,6 +26,13 @@ pub struct SweepOutcome {
     pub failed: usize,
     /// The finished table.
     pub table: Table,
+}
+
+/// Where an unfinished table is kept: `TABLE.partial`.
+pub fn partial_path(table_path: &Path) -> std::path::PathBuf {
+    let mut name = table_path.as_os_str().to_owned();
+    name.push(".partial");
+    std::path::PathBuf::from(name)
 }
 
 /// The parameter names of `sweep`, in row order.
@@ -50,24 +59,28 @@ pub fn run_sweep(
         .map(|r| row_scenario(sweep, r))
         .collect::<Result<Vec<_>, _>>()?;
     let head = header(&param_names(sweep));
-    let existing = if table_path.exists() {
-        let t = read_table(table_path)?;
-        if t.header != head {
-            return Err(SweepError::Table {
-                path: table_path.to_path_buf(),
-                message: "its columns are not this sweep's: resume only with the same sweep file"
-                    .to_string(),
-            });
-        }
-        // Rewrite it without any torn last line, so appends start on a fresh line.
-        write_table(table_path, &t)?;
-        t
-    } else {
-        Table {
-            header: head.clone(),
-            rows: Default::default(),
-        }
+    let partial = partial_path(table_path);
+    let mut existing = Table {
+        header: head.clone(),
+        rows: Default::default(),
     };
+    for path in [table_path, partial.as_path()] {
+        if path.exists() {
+            let t = read_table(path)?;
+            if t.header != head {
+                return Err(SweepError::Table {
+                    path: path.to_path_buf(),
+                    message:
+                        "its columns are not this sweep's: resume only with the same sweep file"
+                            .to_string(),
+                });
+            }
+            existing.rows.extend(t.rows);
+        }
+    }
+    // Start the partial file from what is done, without any torn last line, so appends start on
+    // a fresh line.
+    write_table(&partial, &existing)?;
     let todo: Vec<(&Row, &crate::scenario::LoadedScenario)> = rows
         .iter()
         .zip(&scenarios)
@@ -75,7 +88,7 @@ pub fn run_sweep(
         .collect();
     let skipped = rows.len() - todo.len();
     bar.set_length(todo.len() as u64);
-    let appender = Mutex::new(Appender::open(table_path, &head)?);
+    let appender = Mutex::new(Appender::open(&partial, &head)?);
     let failed = Mutex::new(0usize);
     todo.par_iter()
         .map(|(row, scenario)| {
@@ -97,7 +110,7 @@ pub fn run_sweep(
             let written = appender
                 .lock()
                 .map_err(|_| SweepError::Table {
-                    path: table_path.to_path_buf(),
+                    path: partial.clone(),
                     message: "a worker panicked while writing".to_string(),
                 })?
                 .append(&rec);
@@ -106,8 +119,12 @@ pub fn run_sweep(
         })
         .collect::<Result<Vec<()>, SweepError>>()?;
     drop(appender);
-    let table = read_table(table_path)?;
+    let table = read_table(&partial)?;
     write_table(table_path, &table)?;
+    std::fs::remove_file(&partial).map_err(|e| SweepError::Table {
+        path: partial.clone(),
+        message: format!("cannot remove it after writing the whole table: {e}"),
+    })?;
     Ok(SweepOutcome {
         rows: rows.len(),
         skipped,
