@@ -11,6 +11,7 @@ use crate::sim::{run, RunOptions, Variant};
 use indicatif::ProgressBar;
 use rayon::prelude::*;
 use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
 /// What [`run_sweep`] did.
@@ -89,7 +90,7 @@ pub fn run_sweep(
     let skipped = rows.len() - todo.len();
     bar.set_length(todo.len() as u64);
     let appender = Mutex::new(Appender::open(&partial, &head)?);
-    let failed = Mutex::new(0usize);
+    let failed = AtomicUsize::new(0);
     todo.par_iter()
         .map(|(row, scenario)| {
             let opts = RunOptions {
@@ -102,9 +103,7 @@ pub fn run_sweep(
             };
             let result = run(scenario, &opts).map_err(|e| e.to_string());
             if result.is_err() {
-                if let Ok(mut f) = failed.lock() {
-                    *f += 1;
-                }
+                failed.fetch_add(1, Ordering::Relaxed);
             }
             let rec = record(row, &result);
             let written = appender
@@ -129,7 +128,7 @@ pub fn run_sweep(
         rows: rows.len(),
         skipped,
         ran: todo.len(),
-        failed: failed.into_inner().unwrap_or(0),
+        failed: failed.into_inner(),
         table,
     })
 }

@@ -4,7 +4,7 @@
 
 use super::{
     bode_series, linear_assumptions, run_sweeps, sig3, sweep_json, Comparison, Experiment,
-    ExperimentOutput, RigContext, SweepSpec, SWEEP_RANGE_RAD_S,
+    ExperimentOutput, RigContext, SWEEP_RANGE_RAD_S,
 };
 use crate::plot::{render_bode, BodePlot, BodeSeries, LegendCorner};
 use crate::report::RenderedPlot;
@@ -114,34 +114,29 @@ pub fn closed_loop(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     let freqs = log_spaced(lo, hi, n);
     let runs = runs(&ctx.actuator);
     let model = LinearModel::from_params(&ctx.actuator);
-    let force_exc: Vec<Box<dyn Fn(f64) -> Excitation>> = runs
+    // The force sweeps (output clamped), then the impedance sweeps (output moved), run by run.
+    let sweeps: Vec<_> = [Fixture::Clamped, Fixture::Driven]
         .iter()
-        .map(|r| {
-            let (m, bias, target) = (model, r.bias_nm, r.target_nm);
-            Box::new(move |w: f64| Excitation::Torque {
-                amplitude_nm: (target / m.force_tf_closed_loop(w).norm()).min(2.0 * target),
-                bias_nm: bias,
-            }) as Box<dyn Fn(f64) -> Excitation>
-        })
+        .flat_map(|f| runs.iter().map(|r| (r.actuator.clone(), f.clone())))
         .collect();
-    let imp_exc: Vec<Box<dyn Fn(f64) -> Excitation>> = runs
-        .iter()
-        .map(|r| {
-            let (m, bias, target) = (model, r.bias_nm, r.target_nm);
-            Box::new(move |w: f64| Excitation::Motion {
-                amplitude_rad: (target / m.impedance_closed_loop(w).norm()).min(MOTION_MAX_RAD),
-                command: Command::Torque { torque_nm: bias },
-            }) as Box<dyn Fn(f64) -> Excitation>
-        })
-        .collect();
-    let mut sweeps: Vec<SweepSpec<'_>> = Vec::new();
-    for (r, e) in runs.iter().zip(&force_exc) {
-        sweeps.push((r.actuator.clone(), Fixture::Clamped, e.as_ref()));
-    }
-    for (r, e) in runs.iter().zip(&imp_exc) {
-        sweeps.push((r.actuator.clone(), Fixture::Driven, e.as_ref()));
-    }
-    let results = run_sweeps(ctx, "closed-loop", &freqs, &sweeps)?;
+    let results = run_sweeps(ctx, "closed-loop", &freqs, &sweeps, &|i, w| {
+        let r = &runs[i % runs.len()];
+        if i < runs.len() {
+            Excitation::Torque {
+                amplitude_nm: (r.target_nm / model.force_tf_closed_loop(w).norm())
+                    .min(2.0 * r.target_nm),
+                bias_nm: r.bias_nm,
+            }
+        } else {
+            Excitation::Motion {
+                amplitude_rad: (r.target_nm / model.impedance_closed_loop(w).norm())
+                    .min(MOTION_MAX_RAD),
+                command: Command::Torque {
+                    torque_nm: r.bias_nm,
+                },
+            }
+        }
+    })?;
     let force: Vec<Vec<Complex64>> = results[..runs.len()]
         .iter()
         .map(|r| r.iter().map(|x| x.transfer()).collect())
@@ -388,22 +383,14 @@ pub fn kff(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         .iter()
         .map(|c| LinearModel::from_params(&c.2))
         .collect();
-    let excitations: Vec<Box<dyn Fn(f64) -> Excitation>> = models
-        .iter()
-        .map(|m| {
-            let m = *m;
-            Box::new(move |w: f64| Excitation::Motion {
-                amplitude_rad: (TARGET_NM / m.impedance_closed_loop(w).norm()).min(MOTION_MAX_RAD),
-                command: Command::Torque { torque_nm: 0.0 },
-            }) as Box<dyn Fn(f64) -> Excitation>
-        })
-        .collect();
     let sweeps: Vec<_> = cases
         .iter()
-        .zip(&excitations)
-        .map(|(c, e)| (c.2.clone(), Fixture::Driven, e.as_ref()))
+        .map(|c| (c.2.clone(), Fixture::Driven))
         .collect();
-    let results = run_sweeps(ctx, "kff", &freqs, &sweeps)?;
+    let results = run_sweeps(ctx, "kff", &freqs, &sweeps, &|i, w| Excitation::Motion {
+        amplitude_rad: (TARGET_NM / models[i].impedance_closed_loop(w).norm()).min(MOTION_MAX_RAD),
+        command: Command::Torque { torque_nm: 0.0 },
+    })?;
     let imp: Vec<Vec<Complex64>> = results
         .iter()
         .map(|r| r.iter().map(|x| x.impedance()).collect())

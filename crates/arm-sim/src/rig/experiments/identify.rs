@@ -86,23 +86,17 @@ pub fn identify_force(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         .iter()
         .map(|v| LinearModel::from_params(&v.actuator))
         .collect();
-    let excitations: Vec<Box<dyn Fn(f64) -> Excitation>> = models
-        .iter()
-        .map(|m| {
-            let m = *m;
-            Box::new(move |w: f64| Excitation::MotorTorque {
-                amplitude_nm: (OUTPUT_TORQUE_TARGET_NM / m.force_tf_open_loop(w).norm())
-                    .min(FORCE_AMPLITUDE_MAX_NM),
-                bias_nm: 0.0,
-            }) as Box<dyn Fn(f64) -> Excitation>
-        })
-        .collect();
     let sweeps: Vec<_> = variants
         .iter()
-        .zip(&excitations)
-        .map(|(v, e)| (v.actuator.clone(), Fixture::Clamped, e.as_ref()))
+        .map(|v| (v.actuator.clone(), Fixture::Clamped))
         .collect();
-    let results = run_sweeps(ctx, "identify-force", &freqs, &sweeps)?;
+    let results = run_sweeps(ctx, "identify-force", &freqs, &sweeps, &|i, w| {
+        Excitation::MotorTorque {
+            amplitude_nm: (OUTPUT_TORQUE_TARGET_NM / models[i].force_tf_open_loop(w).norm())
+                .min(FORCE_AMPLITUDE_MAX_NM),
+            bias_nm: 0.0,
+        }
+    })?;
     let responses: Vec<Vec<Complex64>> = results
         .iter()
         .map(|r| r.iter().map(|x| x.transfer()).collect())
@@ -248,23 +242,17 @@ pub fn identify_impedance(ctx: &RigContext) -> Result<ExperimentOutput, RigError
     let freqs = log_spaced(lo, hi, n);
     let variants = standard_variants(&ctx.actuator);
     let models: Vec<LinearModel> = variants.iter().map(|v| unpowered(&v.actuator)).collect();
-    let excitations: Vec<Box<dyn Fn(f64) -> Excitation>> = models
-        .iter()
-        .map(|m| {
-            let m = *m;
-            Box::new(move |w: f64| Excitation::Motion {
-                amplitude_rad: (OUTPUT_TORQUE_TARGET_NM / m.impedance_open_loop(w).norm())
-                    .min(MOTION_AMPLITUDE_MAX_RAD),
-                command: Command::Off,
-            }) as Box<dyn Fn(f64) -> Excitation>
-        })
-        .collect();
     let sweeps: Vec<_> = variants
         .iter()
-        .zip(&excitations)
-        .map(|(v, e)| (v.actuator.clone(), Fixture::Driven, e.as_ref()))
+        .map(|v| (v.actuator.clone(), Fixture::Driven))
         .collect();
-    let results = run_sweeps(ctx, "identify-impedance", &freqs, &sweeps)?;
+    let results = run_sweeps(ctx, "identify-impedance", &freqs, &sweeps, &|i, w| {
+        Excitation::Motion {
+            amplitude_rad: (OUTPUT_TORQUE_TARGET_NM / models[i].impedance_open_loop(w).norm())
+                .min(MOTION_AMPLITUDE_MAX_RAD),
+            command: Command::Off,
+        }
+    })?;
     let responses: Vec<Vec<Complex64>> = results
         .iter()
         .map(|r| r.iter().map(|x| x.impedance()).collect())

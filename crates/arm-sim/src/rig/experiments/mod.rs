@@ -210,26 +210,23 @@ pub fn sweep_test(fixture: Fixture, w: f64, excitation: Excitation) -> SineTest 
     }
 }
 
-/// A sweep's excitation at each frequency (rad/s).
-pub type ExcitationAt<'a> = &'a dyn Fn(f64) -> Excitation;
-
-/// One sweep of a batch: the actuator, the fixture, the excitation per frequency.
-pub type SweepSpec<'a> = (ActuatorParams, Fixture, ExcitationAt<'a>);
-
-/// Runs a batch of sweeps (one per entry of `sweeps`: actuator, fixture, excitation per
-/// frequency) on all cores with one progress bar; results per sweep, in frequency order.
+/// Runs a batch of sweeps (one per entry of `sweeps`: actuator and fixture) on all cores with one
+/// progress bar, sweep `i` at frequency `w` driven by `excitation(i, w)`; results per sweep, in
+/// frequency order.
 pub fn run_sweeps(
     ctx: &RigContext,
     label: &str,
     freqs: &[f64],
-    sweeps: &[SweepSpec<'_>],
+    sweeps: &[(ActuatorParams, Fixture)],
+    excitation: &dyn Fn(usize, f64) -> Excitation,
 ) -> Result<Vec<Vec<SineResult>>, RigError> {
     let jobs: Vec<Job> = sweeps
         .iter()
-        .flat_map(|(actuator, fixture, excitation)| {
+        .enumerate()
+        .flat_map(|(i, (actuator, fixture))| {
             freqs.iter().map(move |&w| Job {
                 actuator: actuator.clone(),
-                test: sweep_test(fixture.clone(), w, excitation(w)),
+                test: sweep_test(fixture.clone(), w, excitation(i, w)),
             })
         })
         .collect();
