@@ -1,5 +1,5 @@
 //! Bad input to `arm-sim run` — a missing or malformed scenario, a missing URDF, a joint the model
-//! does not have, NaN in a pose — exits 2 with a message naming the file, the field and the
+//! does not have, NaN in a pose, a rapier sub-step count out of range — exits 2 with a message naming the file, the field and the
 //! value, never panics, and writes nothing (no log, not even a `.partial`).
 
 mod common;
@@ -105,6 +105,20 @@ fn a_run_shorter_than_one_step_or_absurdly_long() {
         t.replace("duration_s = 0.05", "duration_s = 1e12")
     });
     run_expecting_bad(&p, &["bad.toml", "world.duration_s", "1e8 steps"]);
+}
+
+#[test]
+fn rapier_substeps_out_of_range() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    for n in ["0", "65"] {
+        let p = scenario_with(dir.path(), |t| {
+            t.replace(
+                "duration_s = 0.05",
+                &format!("duration_s = 0.05\nsubsteps = {n}"),
+            )
+        });
+        run_expecting_bad(&p, &["bad.toml", "world.substeps", n]);
+    }
 }
 
 #[test]

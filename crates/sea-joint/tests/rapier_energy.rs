@@ -11,9 +11,10 @@
 //! (ω·dt ≈ 0.7). The coupling is the trapezoidal rule solved on a model of the joint, exact for
 //! a lossless linear pair, so what is left is round-off and the model's error: rapier's angle is
 //! `f32`, so each step moves the spring's end by ~6e-8·|q| at random, a relative energy noise of
-//! ~1e-5 over 10⁴ steps; the model's Runge–Kutta error shows at the stiff spring's band
-//! crossings (with velocity Verlet in the model the stiff drift was 9e-3, with Runge–Kutta it is
-//! 3.7e-5). Measured: 5.1e-6 (thesis spring), 3.7e-5 (200×), 6.3e-6 (two SEAs on one chain).
+//! ~1e-5 over 10⁴ steps. The model is the joint's own closed-form mechanics, so it has no
+//! integration error of its own (with velocity Verlet in the model the stiff drift was 9e-3,
+//! with Runge–Kutta 3.7e-5). Measured: 5.1e-6 (thesis spring), 4.0e-5 (200×), 1.1e-5 (two SEAs
+//! on one chain).
 //! The tests assert the brief's limits and, to catch regressions, about ten times the measured
 //! drift (1e-4, 1e-3, 1e-4). The explicit coupling is checked to lose more than 5 % in 2 s, to
 //! show what the implicit one fixes. The two-mass period is checked to 1e-3 (the trapezoidal

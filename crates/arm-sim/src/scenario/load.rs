@@ -116,6 +116,13 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
             "gives more than 1e8 steps of world.dt_s; shorten the run or lengthen the step",
         ));
     }
+    if !(1..=64).contains(&s.world.substeps) {
+        return Err(bad(
+            "world.substeps".into(),
+            s.world.substeps.to_string(),
+            "must be between 1 and 64",
+        ));
+    }
     if s.world.dt_s > 0.01 {
         return Err(bad(
             "world.dt_s".into(),

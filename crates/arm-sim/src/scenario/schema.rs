@@ -45,6 +45,16 @@ pub struct WorldSpec {
     /// Seed of every noise source (sensor noise of each joint is seeded from it).
     #[serde(default)]
     pub seed: u64,
+    /// rapier sub-steps per physics step (`IntegrationParameters::num_solver_iterations`; rapier's
+    /// default, 4, when absent). Each sub-step re-solves the contacts and the multibody's mass
+    /// matrix, so it sets most of rapier's cost; the SEA coupling reads it and stays
+    /// energy-consistent at any count.
+    #[serde(default = "default_substeps")]
+    pub substeps: usize,
+}
+
+fn default_substeps() -> usize {
+    4
 }
 
 /// The arm.

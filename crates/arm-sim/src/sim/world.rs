@@ -393,6 +393,7 @@ impl ArmWorld {
         );
         let params = IntegrationParameters {
             dt: dt_s as f32,
+            num_solver_iterations: s.world.substeps,
             ..IntegrationParameters::default()
         };
         let gravity_torques = GravityTorques::new(&model)?;
@@ -425,22 +426,38 @@ impl ArmWorld {
 
     /// One physics step: compliant contact forces, SEA torques, then rapier.
     pub fn step(&mut self) -> Result<(), SimError> {
-        self.step_with(true)
+        self.step_with(true, None)
+    }
+
+    /// [`ArmWorld::step`], returning the wall time spent in the SEA drive
+    /// (`SeaDrive::apply`: every joint's model and the coupling), for benchmarks.
+    pub fn step_timed(&mut self) -> Result<std::time::Duration, SimError> {
+        let mut sea_time = std::time::Duration::ZERO;
+        self.step_with(true, Some(&mut sea_time))?;
+        Ok(sea_time)
     }
 
     /// One physics step with the SEAs left out (the joints then carry no torque): the cost of
     /// the rest of the world, for benchmarks.
     pub fn step_without_seas(&mut self) -> Result<(), SimError> {
-        self.step_with(false)
+        self.step_with(false, None)
     }
 
-    fn step_with(&mut self, seas: bool) -> Result<(), SimError> {
+    fn step_with(
+        &mut self,
+        seas: bool,
+        sea_time: Option<&mut std::time::Duration>,
+    ) -> Result<(), SimError> {
         let dt = f64::from(self.params.dt);
         self.contacts
             .apply_forces(dt, &mut self.bodies, &self.colliders);
         if seas {
+            let t0 = sea_time.is_some().then(std::time::Instant::now);
             self.drive
                 .apply(&self.params, &mut self.bodies, &mut self.multibody_joints)?;
+            if let (Some(total), Some(t0)) = (sea_time, t0) {
+                *total += t0.elapsed();
+            }
         }
         let hooks = self.contacts.hooks();
         self.pipeline.step(

@@ -11,7 +11,7 @@ mod controller;
 mod electrics;
 mod energy;
 mod events;
-mod mechanics;
+pub(crate) mod mechanics;
 mod sensors;
 
 pub use command::Command;
@@ -372,6 +372,26 @@ impl SeaJoint {
         s.time_s += h;
         s.unresolved_events += u64::from(flows.unresolved_events);
         flows.load_impulse
+    }
+
+    /// The motor side's mechanics (engine adapters build their step predictions on it).
+    #[cfg(feature = "rapier")]
+    pub(crate) fn mechanics(&self) -> &Mechanics {
+        &self.mech
+    }
+
+    /// The motor side's state now.
+    #[cfg(feature = "rapier")]
+    pub(crate) fn mech_state(&self) -> MechState {
+        self.state
+    }
+
+    /// Torque the gear train puts on the motor side at the joint with the present winding
+    /// current, after the mesh efficiency for the present direction of power, N·m.
+    #[cfg(feature = "rapier")]
+    pub(crate) fn gear_torque_nm(&self) -> f64 {
+        let t_em = self.torque_per_amp * self.winding.current_a;
+        t_em * self.efficiency_factor(t_em * self.state.omega)
     }
 
     /// The parameters this joint was built with.

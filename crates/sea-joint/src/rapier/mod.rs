@@ -71,18 +71,24 @@
 //!    from the body jacobians (`W` = the block of `M⁻¹` on the attached DOFs), takes the
 //!    velocity change due to everything else (gravity, contacts, rapier's own damping, other
 //!    drives' cross-coupling) from the previous step, and predicts the joint's mean torque
-//!    `τ̄(v)` with a model of its motor side (`model.rs`: motor inertia on the two-sided spring
-//!    with its backlash band, spring damping, viscous friction, the present winding current,
-//!    by Runge–Kutta over the step). Newton's method on `v̄ = q̇ + b/2 + dt/2·W·τ̄(v̄)` for all
-//!    attached DOFs of a multibody at once then gives the path; the joint steps along it, and
-//!    its torque is applied unchanged, so the impulse the link gets is exactly the joint's.
+//!    `τ̄(v)` with a model of its motor side (`model.rs`: the joint's own closed-form motor-side
+//!    mechanics — inertia, two-sided spring, backlash band, damping, friction — under the gear
+//!    torque of the present winding current, over the whole step). Newton's method on
+//!    `v̄ = q̇ + b/2 + dt/2·W·τ̄(v̄)` for all attached DOFs of a multibody at once then gives the
+//!    path; the joint steps along it, and its torque is applied unchanged, so the impulse the
+//!    link gets is exactly the joint's. While the spring stays engaged `τ̄` is affine in `v̄` with
+//!    a slope set by the parameters and `dt` alone, so the slope kept from the last step makes
+//!    one Newton update exact: two model evaluations per joint and step, where a finite
+//!    difference would cost a third (band crossings and stiction take a few more, with secant
+//!    slopes).
 //!
 //! This is the trapezoidal rule for the coupled pair, which conserves the energy of a lossless
-//! linear system at any stiffness. Where the model misses something (Coulomb friction, a
-//! controller tick inside the step, the model's own integration error) the link does not land
+//! linear system at any stiffness. Where the model misses something (the winding current's
+//! change and a controller tick inside the step, the joint's sub-steps of its dissipation) the
+//! link does not land
 //! exactly where the joint assumed; the joint books the difference as work on the load when it
 //! sees the real angle at the next step, so the error is second order and does not build up.
-//! Measured over 10 s (`rapier_energy`): drift ≤ 5.1e-6 with the thesis spring and ≤ 3.7e-5 with
+//! Measured over 10 s (`rapier_energy`): drift ≤ 5.1e-6 with the thesis spring and ≤ 4.0e-5 with
 //! the 200× stiffer one (ω·dt ≈ 0.7), backlash included. The alternatives do worse: more
 //! sub-steps only shrink the naive loss as `1/N`, and rapier's implicit joint spring
 //! (`MultibodyJoint::set_spring`) and soft joint motors are backward Euler, which removes a
@@ -103,6 +109,7 @@ mod rig;
 
 pub use rig::SingleLinkRig;
 
+use crate::joint::mechanics::Mechanics;
 use crate::{SeaJoint, StepError};
 use model::{cholesky, cholesky_solve, solve_dense, Probe};
 use rapier3d::dynamics::{
@@ -113,12 +120,19 @@ use rapier3d::math::{Real, Vector};
 
 /// Marks a kinematic DOF in the reduced index map.
 const NONE: usize = usize::MAX;
-/// Most Newton iterations of the velocity prediction (the model is linear in the velocity while
-/// the springs stay engaged, so one is then exact up to the finite difference; band crossings
-/// take two or three).
-const NEWTON_ITERATIONS: usize = 4;
+/// Most Newton iterations of the velocity prediction. While the springs stay engaged and no
+/// friction event falls in the step the model is affine in the velocity with a slope that only
+/// depends on the parameters and `dt`, so the slope kept from the last step makes one iteration
+/// exact; band crossings and stiction take two or three, with secant slopes.
+const NEWTON_ITERATIONS: usize = 6;
 /// Relative finite-difference step of the prediction's torque sensitivity.
 const FD_STEP: f64 = 1e-6;
+/// The prediction has converged when every residual of the mean-velocity equation is below this
+/// times `1 + |v̄|` (rad/s): a thousand times the round-off of the residual itself.
+const RESIDUAL_TOL: f64 = 1e-12;
+/// A Newton update smaller than this times `1 + |v̄|` is too short for a secant slope (its
+/// torque difference would be mostly round-off); the previous slope is kept.
+const SECANT_MIN_STEP: f64 = 1e-7;
 
 /// What can go wrong attaching or driving a joint. Every variant names the joint.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -289,6 +303,8 @@ struct LastStep {
     dt: f64,
     /// Velocity change the drives' own torques were predicted to cause, rad/s.
     own_dv: f64,
+    /// The prediction's last slope `−∂τ̄/∂v̄`, N·m·s/rad (valid for steps of this `dt`).
+    slope: f64,
 }
 
 /// One SEA driving one angular DOF of a multibody joint.
@@ -298,6 +314,8 @@ pub struct Attachment {
     handle: MultibodyJointHandle,
     axis: JointAxis,
     joint: SeaJoint,
+    /// A copy of the joint's mechanics for the prediction (see [`Probe::mean_torque`]).
+    mech: Mechanics,
     last: Option<LastStep>,
     /// The torque this attachment put on (child, parent) at the last `apply`, to take back.
     applied: Option<(RigidBodyHandle, RigidBodyHandle, Vector)>,
@@ -373,6 +391,7 @@ struct Work {
     probe: Probe,
     mean_velocity: f64,
     predicted_torque: f64,
+    /// `−∂τ̄/∂v̄`, N·m·s/rad; NaN until known this step.
     sensitivity: f64,
     other_dv: f64,
     torque: f64,
@@ -610,6 +629,7 @@ impl SeaDrive {
             name,
             handle,
             axis,
+            mech: joint.mechanics().clone(),
             joint,
             last: None,
             applied: None,
@@ -967,10 +987,13 @@ fn drive_multibody(
             angle,
             velocity,
             shifted_angle,
-            probe: Probe::new(&att.joint, dt),
+            probe: Probe::new(&att.joint),
             mean_velocity: velocity,
             predicted_torque: 0.0,
-            sensitivity: 0.0,
+            sensitivity: att
+                .last
+                .filter(|l| l.dt == dt)
+                .map_or(f64::NAN, |l| l.slope),
             other_dv: if other_dv.is_finite() { other_dv } else { 0.0 },
             torque: 0.0,
             child,
@@ -997,49 +1020,71 @@ fn drive_multibody(
     }
 
     // Newton on g(v̄) = v̄ − v − b/2 − dt/2·W·τ̄(v̄) = 0, with τ̄ from the probes and its
-    // Jacobian I + dt/2·W·D, D = diag(−∂τ̄/∂v).
+    // Jacobian I + dt/2·W·D, D = diag(−∂τ̄/∂v̄). D starts from last step's slope (a finite
+    // difference on the first step) and is updated by secants, so a step in which the model
+    // stays affine costs two probe evaluations per joint: one to start, one to confirm.
     let predict = coupling == Coupling::Implicit && mass_ok;
-    for wk in scratch.work.iter_mut() {
-        wk.mean_velocity = wk.velocity + if predict { 0.5 * wk.other_dv } else { 0.0 };
-    }
-    for _ in 0..if predict { NEWTON_ITERATIONS } else { 0 } {
+    if predict {
         for wk in scratch.work.iter_mut() {
-            let v = wk.mean_velocity;
-            let step = FD_STEP * (1.0 + v.abs());
-            let tau = wk.probe.mean_torque(wk.shifted_angle, v, dt);
-            let tau_up = wk.probe.mean_torque(wk.shifted_angle, v + step, dt);
-            wk.predicted_torque = tau;
-            wk.sensitivity = -(tau_up - tau) / step;
+            wk.mean_velocity = wk.velocity + 0.5 * wk.other_dv;
+            let mech = &attachments[wk.attachment].mech;
+            wk.predicted_torque =
+                wk.probe
+                    .mean_torque(mech, wk.shifted_angle, wk.mean_velocity, dt);
         }
-        scratch.system.clear();
-        scratch.system.resize(na * na, 0.0);
-        scratch.rhs.clear();
         scratch.rhs.resize(na, 0.0);
-        for a in 0..na {
-            let mut w_tau = 0.0;
-            for (c, wc) in scratch.work.iter().enumerate() {
-                let w = scratch.w[a * na + c];
-                let identity = if a == c { 1.0 } else { 0.0 };
-                scratch.system[a * na + c] = identity + 0.5 * dt * w * wc.sensitivity;
-                w_tau += w * wc.predicted_torque;
+        for _ in 0..NEWTON_ITERATIONS {
+            let mut converged = true;
+            for a in 0..na {
+                let w_tau: f64 = (0..na)
+                    .map(|c| scratch.w[a * na + c] * scratch.work[c].predicted_torque)
+                    .sum();
+                let wk = &scratch.work[a];
+                let residual =
+                    wk.mean_velocity - wk.velocity - 0.5 * wk.other_dv - 0.5 * dt * w_tau;
+                converged &= residual.abs() <= RESIDUAL_TOL * (1.0 + wk.mean_velocity.abs());
+                scratch.rhs[a] = -residual;
             }
-            let wk = &scratch.work[a];
-            let residual = wk.mean_velocity - wk.velocity - 0.5 * wk.other_dv - 0.5 * dt * w_tau;
-            scratch.rhs[a] = -residual;
-        }
-        if !solve_dense(&mut scratch.system, na, &mut scratch.rhs)
-            || scratch.rhs.iter().any(|d| !d.is_finite())
-        {
-            break;
-        }
-        let mut largest: f64 = 0.0;
-        for (a, wk) in scratch.work.iter_mut().enumerate() {
-            let delta = scratch.rhs[a];
-            wk.mean_velocity += delta;
-            largest = largest.max(delta.abs() / (1.0 + wk.mean_velocity.abs()));
-        }
-        if largest < 1e-12 {
-            break;
+            if converged {
+                break;
+            }
+            for wk in scratch.work.iter_mut() {
+                if !wk.sensitivity.is_finite() {
+                    let mech = &attachments[wk.attachment].mech;
+                    let v = wk.mean_velocity;
+                    let step = FD_STEP * (1.0 + v.abs());
+                    let tau_up = wk.probe.mean_torque(mech, wk.shifted_angle, v + step, dt);
+                    wk.sensitivity = -(tau_up - wk.predicted_torque) / step;
+                }
+            }
+            scratch.system.clear();
+            scratch.system.resize(na * na, 0.0);
+            for a in 0..na {
+                for (c, wc) in scratch.work.iter().enumerate() {
+                    let identity = if a == c { 1.0 } else { 0.0 };
+                    scratch.system[a * na + c] =
+                        identity + 0.5 * dt * scratch.w[a * na + c] * wc.sensitivity;
+                }
+            }
+            if !solve_dense(&mut scratch.system, na, &mut scratch.rhs)
+                || scratch.rhs.iter().any(|d| !d.is_finite())
+            {
+                break;
+            }
+            for (a, wk) in scratch.work.iter_mut().enumerate() {
+                let delta = scratch.rhs[a];
+                let mech = &attachments[wk.attachment].mech;
+                let v = wk.mean_velocity + delta;
+                let tau = wk.probe.mean_torque(mech, wk.shifted_angle, v, dt);
+                if delta.abs() > SECANT_MIN_STEP * (1.0 + v.abs()) {
+                    let secant = -(tau - wk.predicted_torque) / delta;
+                    if secant.is_finite() {
+                        wk.sensitivity = secant;
+                    }
+                }
+                wk.mean_velocity = v;
+                wk.predicted_torque = tau;
+            }
         }
     }
 
@@ -1071,6 +1116,7 @@ fn drive_multibody(
             velocity: wk.velocity,
             dt,
             own_dv,
+            slope: wk.sensitivity,
         });
     }
 
