@@ -1,7 +1,7 @@
-//! A minimal rapier world with compliant contacts stepped in the right order: contact forces
-//! from the current state first, then rapier's step with the hooks that keep it off the
-//! compliant pairs. For tests and small studies; a scenario runner that owns its own rapier sets
-//! follows the same two calls.
+//! A rapier world with compliant contacts stepped in the right order: contact forces from the
+//! current state first, then whatever must act over the step (the SEA drive), then rapier's step
+//! with the hooks that keep it off the compliant pairs. The one place the pipeline is assembled:
+//! the arm's world (`sim::world`), the rig and the contact tests all step through it.
 
 use super::compliant::{CompliantContacts, ContactSample};
 use super::error::ContactError;
@@ -103,9 +103,31 @@ impl ContactWorld {
     /// One step: the compliant forces from the current state, then rapier's step (which leaves
     /// the compliant pairs to those forces). Returns the step's compliant contacts.
     pub fn step(&mut self) -> &[ContactSample] {
+        match self.step_with(|_, _, _| Ok::<(), std::convert::Infallible>(())) {
+            Ok(samples) => samples,
+            Err(never) => match never {},
+        }
+    }
+
+    /// [`ContactWorld::step`] with `before_rapier` run between the compliant forces and rapier's
+    /// step, where forces that rapier must hold over the step go: a `SeaDrive::apply`, say. Its
+    /// error stops the step before rapier runs (the compliant forces then stay on the bodies).
+    pub fn step_with<E>(
+        &mut self,
+        before_rapier: impl FnOnce(
+            &IntegrationParameters,
+            &mut RigidBodySet,
+            &mut MultibodyJointSet,
+        ) -> Result<(), E>,
+    ) -> Result<&[ContactSample], E> {
         let dt = f64::from(self.integration_parameters.dt);
         self.contacts
             .apply_forces(dt, &mut self.bodies, &self.colliders);
+        before_rapier(
+            &self.integration_parameters,
+            &mut self.bodies,
+            &mut self.multibody_joints,
+        )?;
         let gravity = DVec3::from_array(self.gravity_m_s2).as_vec3();
         self.pipeline.step(
             gravity,
@@ -123,7 +145,7 @@ impl ContactWorld {
             &(),
         );
         self.time_s += dt;
-        self.contacts.samples()
+        Ok(self.contacts.samples())
     }
 
     /// The normal force rapier's rigid contacts exerted on `collider` during the last step.

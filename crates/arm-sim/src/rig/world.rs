@@ -325,13 +325,15 @@ impl RigWorld {
                 }
             }
         }
-        let w = &mut self.world;
-        self.drive.apply(
-            &w.integration_parameters,
-            &mut w.bodies,
-            &mut w.multibody_joints,
-        )?;
-        let compliant: f64 = w.step().iter().map(|s| s.normal_force_n).sum();
+        let drive = &mut self.drive;
+        let compliant: f64 = self
+            .world
+            .step_with(|params, bodies, multibody_joints| {
+                drive.apply(params, bodies, multibody_joints)
+            })?
+            .iter()
+            .map(|s| s.normal_force_n)
+            .sum();
         let contact_force_n = match (&self.fixture, self.plate) {
             (Fixture::Surface(m), Some(plate)) if m.kind == MaterialKind::Rigid => {
                 self.world.rigid_contact_force(plate)?.normal_force_n

@@ -155,7 +155,7 @@ fn run_loop(
     mut log: Option<&mut RunLog>,
 ) -> Result<RunResult, SimError> {
     let s = &scenario.scenario;
-    let dt = f64::from(world.params.dt);
+    let dt = f64::from(world.physics.integration_parameters.dt);
     let tf_every = ((opts.tf_period_s / dt).round() as u64).max(1);
     // Every joint holds its initial pose until the timeline says otherwise.
     let mut timeline: Vec<TimelineEvent> = vec![TimelineEvent {
@@ -224,6 +224,7 @@ fn run_loop(
         for (k, surf) in world.surfaces.iter().enumerate() {
             if impact_speed[k].is_none() && forces[k] > 0.0 {
                 impact_speed[k] = world
+                    .physics
                     .contacts
                     .samples()
                     .iter()
@@ -446,6 +447,7 @@ fn write_step(
             surface: s.name.clone(),
             normal_force_n: *f,
             penetration_m: world
+                .physics
                 .contacts
                 .samples()
                 .iter()
@@ -471,7 +473,7 @@ fn write_step(
             .chain(world.surfaces.iter().map(|s| (&s.name, &s.body)));
         let transforms = frames
             .filter_map(|(name, body)| {
-                let p = world.bodies.get(*body)?.position();
+                let p = world.physics.bodies.get(*body)?.position();
                 let (tr, q) = (p.translation, p.rotation);
                 Some(FrameTransform {
                     timestamp: stamp,

@@ -2,22 +2,18 @@
 //! surfaces and free bodies, compliant contacts for soft materials.
 
 use super::SimError;
-use crate::contact::{CompliantContacts, Material, MaterialKind};
+use crate::contact::{CompliantContacts, ContactWorld, Material, MaterialKind};
 use crate::model::actuators::apply_override;
 use crate::model::{stiff_baseline, stiff_open_loop_baseline, ArmModel, GravityTorques};
 use crate::safety::body::BodyRegion;
 use crate::scenario::{BodySpec, LoadedScenario, MaterialSpec, ShapeSpec, SurfaceSpec};
 use rapier3d::dynamics::{
-    CCDSolver, ImpulseJointSet, IntegrationParameters, IslandManager, JointAxis,
-    MultibodyJointHandle, MultibodyJointSet, RigidBodyBuilder, RigidBodyHandle, RigidBodySet,
-    SoftBodySet,
+    JointAxis, MultibodyJointHandle, MultibodyJointSet, RigidBodyBuilder, RigidBodyHandle,
+    RigidBodySet,
 };
-use rapier3d::geometry::{
-    BroadPhaseBvh, ColliderBuilder, ColliderHandle, ColliderSet, NarrowPhase,
-};
+use rapier3d::geometry::{ColliderBuilder, ColliderHandle, ColliderSet};
 use rapier3d::glamx::{EulerRot, Quat, Vec3};
 use rapier3d::math::Pose;
-use rapier3d::pipeline::PhysicsPipeline;
 use sea_joint::rapier::{AttachmentId, SeaDrive};
 use sea_joint::SeaJoint;
 use serde::{Deserialize, Serialize};
@@ -86,22 +82,11 @@ pub struct DrivenJoint {
 
 /// The assembled world.
 pub struct ArmWorld {
-    /// Gravity, m/s².
-    pub gravity: Vec3,
-    /// rapier's step settings.
-    pub params: IntegrationParameters,
-    /// Bodies.
-    pub bodies: RigidBodySet,
-    /// Colliders.
-    pub colliders: ColliderSet,
-    /// Multibody joints (the arm).
-    pub multibody_joints: MultibodyJointSet,
+    /// rapier's sets (the arm is in `multibody_joints`), step settings and the compliant
+    /// surfaces.
+    pub physics: ContactWorld,
     /// The SEA drive.
     pub drive: SeaDrive,
-    /// Compliant surfaces.
-    pub contacts: CompliantContacts,
-    /// The narrow phase (read for rigid contact forces).
-    pub narrow_phase: NarrowPhase,
     /// Surfaces, in scenario order.
     pub surfaces: Vec<Surface>,
     /// Joints, in model order.
@@ -116,12 +101,6 @@ pub struct ArmWorld {
     pub gravity_compensation: bool,
     gravity_torques: GravityTorques,
     q_scratch: Vec<f64>,
-    islands: IslandManager,
-    broad_phase: BroadPhaseBvh,
-    impulse_joints: ImpulseJointSet,
-    soft_bodies: SoftBodySet,
-    ccd: CCDSolver,
-    pipeline: PhysicsPipeline,
 }
 
 impl std::fmt::Debug for ArmWorld {
@@ -386,27 +365,21 @@ impl ArmWorld {
             });
         }
 
-        let gravity = Vec3::new(
-            s.world.gravity_m_s2[0] as f32,
-            s.world.gravity_m_s2[1] as f32,
-            s.world.gravity_m_s2[2] as f32,
-        );
-        let params = IntegrationParameters {
-            dt: dt_s as f32,
-            num_solver_iterations: s.world.substeps,
-            ..IntegrationParameters::default()
-        };
+        let mut physics =
+            ContactWorld::new(s.world.gravity_m_s2, dt_s).map_err(|source| SimError::Contact {
+                surface: "(world)".to_string(),
+                source,
+            })?;
+        physics.integration_parameters.num_solver_iterations = s.world.substeps;
+        physics.bodies = bodies;
+        physics.colliders = colliders;
+        physics.multibody_joints = multibody_joints;
+        physics.contacts = contacts;
         let gravity_torques = GravityTorques::new(&model)?;
         let n_joints = model.joints.len();
         Ok(Self {
-            gravity,
-            params,
-            bodies,
-            colliders,
-            multibody_joints,
+            physics,
             drive,
-            contacts,
-            narrow_phase: NarrowPhase::new(),
             surfaces,
             joints,
             links: handles.links.clone(),
@@ -415,12 +388,6 @@ impl ArmWorld {
             gravity_compensation: s.arm.gravity_compensation,
             gravity_torques,
             q_scratch: vec![0.0; n_joints],
-            islands: IslandManager::new(),
-            broad_phase: BroadPhaseBvh::new(),
-            impulse_joints: ImpulseJointSet::new(),
-            soft_bodies: SoftBodySet::new(),
-            ccd: CCDSolver::new(),
-            pipeline: PhysicsPipeline::new(),
         })
     }
 
@@ -448,34 +415,20 @@ impl ArmWorld {
         seas: bool,
         sea_time: Option<&mut std::time::Duration>,
     ) -> Result<(), SimError> {
-        let dt = f64::from(self.params.dt);
-        self.contacts
-            .apply_forces(dt, &mut self.bodies, &self.colliders);
-        if seas {
-            let t0 = sea_time.is_some().then(std::time::Instant::now);
-            self.drive
-                .apply(&self.params, &mut self.bodies, &mut self.multibody_joints)?;
-            if let (Some(total), Some(t0)) = (sea_time, t0) {
-                *total += t0.elapsed();
-            }
-        }
-        let hooks = self.contacts.hooks();
-        self.pipeline.step(
-            self.gravity,
-            &self.params,
-            &mut self.islands,
-            &mut self.broad_phase,
-            &mut self.narrow_phase,
-            &mut self.bodies,
-            &mut self.colliders,
-            &mut self.impulse_joints,
-            &mut self.multibody_joints,
-            &mut self.soft_bodies,
-            &mut self.ccd,
-            &hooks,
-            &(),
-        );
-        Ok(())
+        let drive = &mut self.drive;
+        self.physics
+            .step_with(|params, bodies, multibody_joints| {
+                if !seas {
+                    return Ok(());
+                }
+                let t0 = sea_time.is_some().then(std::time::Instant::now);
+                drive.apply(params, bodies, multibody_joints)?;
+                if let (Some(total), Some(t0)) = (sea_time, t0) {
+                    *total += t0.elapsed();
+                }
+                Ok::<(), SimError>(())
+            })
+            .map(|_| ())
     }
 
     /// Gravity torque each joint must supply at the present pose, N·m, in joint order (zeros
@@ -503,10 +456,11 @@ impl ArmWorld {
     /// Normal contact force on each surface this step, N, in scenario order.
     pub fn surface_forces(&self, out: &mut Vec<f64>) {
         out.clear();
-        let dt = f64::from(self.params.dt);
+        let dt = f64::from(self.physics.integration_parameters.dt);
         for s in &self.surfaces {
             let f = match s.material.kind {
                 MaterialKind::Compliant => self
+                    .physics
                     .contacts
                     .samples()
                     .iter()
@@ -514,7 +468,7 @@ impl ArmWorld {
                     .map(|c| c.normal_force_n)
                     .sum(),
                 MaterialKind::Rigid => {
-                    crate::contact::rigid_contact_force(&self.narrow_phase, s.collider, dt)
+                    crate::contact::rigid_contact_force(&self.physics.narrow_phase, s.collider, dt)
                         .map(|r| r.normal_force_n)
                         .unwrap_or(0.0)
                 }
