@@ -178,4 +178,30 @@ mod tests {
         // Rapier's step is the f32 nearest 1 ms.
         assert!((world.time_s() - 1e-3).abs() < 1e-9);
     }
+
+    #[test]
+    fn step_with_runs_its_closure_before_rapier_and_stops_on_its_error() {
+        let mut world = ContactWorld::new([0.0, -9.81, 0.0], 1e-3).expect("valid");
+        let body = world.bodies.insert(
+            rapier3d::dynamics::RigidBodyBuilder::dynamic()
+                .additional_mass(1.0)
+                .build(),
+        );
+        // A force put on in the closure acts over this very step: 20 N up against the 9.81 N
+        // weight of 1 kg gives +10.19 m/s².
+        world
+            .step_with(|_, bodies, _| {
+                bodies[body].add_force(rapier3d::glamx::Vec3::new(0.0, 20.0, 0.0), true);
+                Ok::<(), ()>(())
+            })
+            .expect("no error");
+        let vy = f64::from(world.bodies[body].linvel().y);
+        assert!((vy - (20.0 - 9.81) * 1e-3).abs() < 1e-5, "vy = {vy}");
+        let t = world.time_s();
+        let err = world
+            .step_with(|_, _, _| Err("refused"))
+            .expect_err("closure error");
+        assert_eq!(err, "refused");
+        assert_eq!(world.time_s(), t, "rapier must not have stepped");
+    }
 }
