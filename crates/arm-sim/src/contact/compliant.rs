@@ -10,6 +10,16 @@
 //! followed by rapier's drift is the symplectic Euler step: no growth, stable for `ω·dt < 2`.
 //! Impulses also do not persist from step to step, as user forces do until reset.
 //!
+//! Multibody links are the exception ([`CompliantContacts::use_forces_for`]): rapier derives
+//! their velocities from the multibody's, so they can only take a held force. For those pairs
+//! the force is the implicit midpoint rule (`super::implicit`): the law at the middle of the
+//! step, at the depths and rates the force itself and everything else will produce by then,
+//! with the pair's points coupled through the multibody's mass matrix (`super::link_mass`). It
+//! conserves a linear contact's energy while the contact holds up to `ω·dt` ≈ 1.4, where the
+//! force at the explicit midpoint (the depth the present rate alone reaches) lost the energy
+//! balance by 110 % already at 0.5 (test `contact_link_implicit`). Touch-down and lift-off
+//! inside a step still cost an energy error of order `(ω·dt)²`.
+//!
 //! Velocities come from the bodies' displacement over the last step, not from rapier's
 //! velocities: after a substepped step those lead the motion by `(N − 1)/(2N)·a·dt` for every
 //! acceleration `a` rapier spreads over the substeps (gravity, joints), so a body resting on a
@@ -44,8 +54,12 @@
 use super::error::ContactError;
 use super::hooks::{CompliantHooks, COMPLIANT_ACTIVE_HOOKS};
 use super::hunt_crossley::{friction_fraction, hunt_crossley_n, ContactLaw};
+use super::implicit::{midpoint_shifts, MAX_POINTS};
+use super::link_mass::LinkInverseMass;
 use super::material::{Material, MaterialKind};
-use rapier3d::dynamics::{RigidBody, RigidBodyHandle, RigidBodySet};
+use rapier3d::dynamics::{
+    IntegrationParameters, MultibodyJointSet, RigidBody, RigidBodyHandle, RigidBodySet,
+};
 use rapier3d::geometry::{Collider, ColliderHandle, ColliderSet};
 use rapier3d::glamx::{DQuat, DVec3};
 use rapier3d::math::Pose;
@@ -106,6 +120,22 @@ struct PairCache {
     other: ColliderHandle,
     manifolds: Vec<ContactManifold<(), ()>>,
     workspace: Option<ContactManifoldsWorkspace>,
+    /// The last step of a held pair (see [`HeldRecord`]); `None` when it was not in contact.
+    held_last: Option<HeldRecord>,
+}
+
+/// What a held pair remembers of its last step, to tell the velocity change its own force
+/// caused from the one everything else caused (gravity, joint torques, other contacts).
+#[derive(Debug, Clone, Copy)]
+struct HeldRecord {
+    /// Separation velocity at the pair's centre at the start of that step, m/s.
+    normal_velocity: f64,
+    /// The change of it the pair's own force was predicted to cause over the step, m/s.
+    own_dv: f64,
+    /// The step, s.
+    dt: f64,
+    /// The [`CompliantContacts::apply_forces`] call it was made in.
+    call: u64,
 }
 
 /// One manifold point of the pair being processed (penetrating, or within the participation
@@ -139,13 +169,14 @@ struct Wrench {
 /// The compliant surfaces of a world, and the forces between them and what they touch.
 ///
 /// Each step, in this order:
-/// 1. `contacts.apply_forces(dt, &mut bodies, &colliders)`: computes this step's forces from the
-///    current poses and velocities and gives both bodies their impulses `F·dt`;
+/// 1. `contacts.apply_forces(&params, &mut bodies, &colliders, &multibody_joints)`: computes this
+///    step's forces from the current poses and velocities and gives both bodies their impulses
+///    `F·dt` (held forces on multibody links);
 /// 2. `pipeline.step(..., &contacts.hooks(), ...)` with the same `dt`: rapier moves the bodies,
 ///    and does not solve the compliant pairs itself.
 ///
-/// The forces are explicit (computed once per step from the step's initial state), so the step
-/// must resolve the contact: `ω·dt < 2` for stability, `ω = √(k/m)`, and `dt` well below the
+/// On free rigid bodies the forces are explicit (computed once per step from the step's initial
+/// state), so the step must resolve the contact: `ω·dt < 2` for stability, `ω = √(k/m)`, and `dt` well below the
 /// contact period `2π/ω` for accuracy (20 ms for the rubber pad, `k = 1e5 N/m`, and 1 kg: 1 ms
 /// gives 20 steps per period; an undamped impact's peak force is then good to about
 /// `(ω·dt)²/4`, 2.5 %). Call it once per step: the velocities come from the displacement since
@@ -166,6 +197,22 @@ pub struct CompliantContacts {
     last_dt: Option<f64>,
     samples: Vec<ContactSample>,
     unsupported: Vec<(ColliderHandle, ColliderHandle)>,
+    midpoint: MidpointScratch,
+    /// Calls of [`CompliantContacts::apply_forces`] so far.
+    calls: u64,
+}
+
+/// Buffers of the implicit midpoint of held pairs, reused from pair to pair.
+#[derive(Debug, Clone, Default)]
+struct MidpointScratch {
+    link_mass: LinkInverseMass,
+    /// The points' positions and normals, their coupling, depths, rates and the solved rate
+    /// lowerings.
+    point_dirs: Vec<(DVec3, DVec3)>,
+    coupling: Vec<f64>,
+    depths: Vec<f64>,
+    rates: Vec<f64>,
+    shifts: Vec<f64>,
 }
 
 impl std::fmt::Debug for CompliantContacts {
@@ -209,6 +256,8 @@ impl CompliantContacts {
             last_dt: None,
             samples: Vec::new(),
             unsupported: Vec::new(),
+            midpoint: MidpointScratch::default(),
+            calls: 0,
         }
     }
 
@@ -366,17 +415,22 @@ impl CompliantContacts {
         self.previous_poses.clear();
         self.current_poses.clear();
         self.last_dt = None;
+        for p in &mut self.pairs {
+            p.held_last = None;
+        }
     }
 
     /// Computes this step's compliant contact forces from the current poses and velocities,
     /// applies them (equal and opposite) to the bodies as impulses `F·dt`, and returns the
     /// contacts (forces in N).
     ///
-    /// `dt` (s) must be the coming rapier step (`IntegrationParameters::dt`): it turns the forces
+    /// `params` must be the coming rapier step's: its `dt` (s) turns the forces
     /// into impulses, and bounds friction so that no step can reverse a slip (the regularised
     /// friction acts as a dashpot `μ·F_n/ε` near zero slip, far too stiff for an explicit step
     /// at rest otherwise). A `dt` that is not finite and positive applies nothing (the contacts
-    /// are still computed and returned, with no friction).
+    /// are still computed and returned, with no friction). Its sub-step count
+    /// (`num_solver_iterations`) sets the coordinate the held forces on multibody links are
+    /// evaluated in; `multibody_joints` gives those links' velocities and mass matrices.
     ///
     /// A pair is considered when: both colliders are enabled and not sensors, they are on
     /// different bodies, at least one body is dynamic, their collision and solver groups allow
@@ -387,13 +441,17 @@ impl CompliantContacts {
     /// Nothing is allocated once every pair has been met once.
     pub fn apply_forces(
         &mut self,
-        dt: f64,
+        params: &IntegrationParameters,
         bodies: &mut RigidBodySet,
         colliders: &ColliderSet,
+        multibody_joints: &MultibodyJointSet,
     ) -> &[ContactSample] {
+        let dt = f64::from(params.dt);
+        let substeps = params.num_solver_iterations.max(1);
         self.samples.clear();
         self.wrenches.clear();
         self.unsupported.clear();
+        self.calls += 1;
         // The poses recorded last call are this call's "before"; the step since lasted `since`.
         std::mem::swap(&mut self.previous_poses, &mut self.current_poses);
         self.current_poses.clear();
@@ -452,23 +510,24 @@ impl CompliantContacts {
                     record_pose(&mut self.current_poses, body);
                 }
 
-                let cache = match self
+                let pair_index = match self
                     .pairs
                     .iter()
                     .position(|p| p.surface == surface.collider && p.other == oh)
                 {
-                    Some(i) => &mut self.pairs[i],
+                    Some(i) => i,
                     None => {
                         self.pairs.push(PairCache {
                             surface: surface.collider,
                             other: oh,
                             manifolds: Vec::new(),
                             workspace: None,
+                            held_last: None,
                         });
-                        let last = self.pairs.len() - 1;
-                        &mut self.pairs[last]
+                        self.pairs.len() - 1
                     }
                 };
+                let cache = &mut self.pairs[pair_index];
                 let pos12 = pose_s.inv_mul(&pose_o);
                 // Points up to the participation band apart: they carry no force but still
                 // count towards the per-point stiffness.
@@ -523,27 +582,42 @@ impl CompliantContacts {
                     }
                 }
                 if !self.points.iter().any(|p| p.depth_m > 0.0) {
+                    self.pairs[pair_index].held_last = None;
                     continue;
                 }
-                // A held force acts over the whole coming step: evaluate the law at the
-                // penetration predicted for the middle of the step, not at its start. Held at its
-                // start value the force lags the motion and pumps energy into a stiff contact
-                // (the hand rattled on the rubber pad); at the midpoint the exchange is
-                // trapezoidal to first order.
-                let held = [body_s, body_o]
-                    .iter()
-                    .any(|b| b.is_some_and(|(_, h)| self.force_bodies.contains(&h)));
-                if held && dt_valid {
-                    for p in &mut self.points {
-                        let rate = -p.relative_velocity.dot(p.normal);
-                        p.depth_m += 0.5 * dt * rate;
-                    }
-                }
-
                 let law = match other_surface {
                     Some(oi) => ContactLaw::series(&surface.material, &self.surfaces[oi].material),
                     None => ContactLaw::single(&surface.material),
                 };
+                // A held force acts over the whole coming step: evaluate the law at the
+                // penetration and rate of the middle of the step, with the rate lowered by what
+                // the force itself does over the first half (`super::implicit`).
+                // Held at its start value the force lags the motion and pumps energy into a stiff
+                // contact; at the explicit midpoint the hand on the rubber pad still went
+                // unstable at 1 ms (ω·dt ≈ 1 on its effective mass).
+                let held = [body_s, body_o]
+                    .iter()
+                    .any(|b| b.is_some_and(|(_, h)| self.force_bodies.contains(&h)));
+                if held && dt_valid {
+                    self.midpoint.apply(
+                        &mut self.points,
+                        &mut self.pairs[pair_index].held_last,
+                        &HeldStep {
+                            call: self.calls,
+                            law: &law,
+                            force_bodies: &self.force_bodies,
+                            band_m: self.participation_gap_m,
+                            dt,
+                            substeps,
+                            multibody_joints,
+                            bodies: bodies_ref,
+                            pair: [body_s, body_o],
+                        },
+                    );
+                } else {
+                    self.pairs[pair_index].held_last = None;
+                }
+
                 let sample = pair_forces(
                     &law,
                     &self.points,
@@ -586,6 +660,176 @@ impl CompliantContacts {
             }
         }
         &self.samples
+    }
+}
+
+/// What [`MidpointScratch::apply`] needs to know about a held pair's step.
+struct HeldStep<'a> {
+    /// The number of the present [`CompliantContacts::apply_forces`] call.
+    call: u64,
+    law: &'a ContactLaw,
+    force_bodies: &'a [RigidBodyHandle],
+    band_m: f64,
+    dt: f64,
+    substeps: usize,
+    multibody_joints: &'a MultibodyJointSet,
+    bodies: &'a RigidBodySet,
+    pair: [Option<(&'a RigidBody, RigidBodyHandle)>; 2],
+}
+
+impl MidpointScratch {
+    /// Moves a held pair's `points` to the middle of the coming step under their own force and
+    /// everything else's, by the implicit midpoint rule (`super::implicit`), and updates the
+    /// pair's `record`.
+    ///
+    /// rapier's sub-steps are trapezoidal in the coordinate shifted back by half a sub-step at
+    /// the current velocity (as in `sea_joint::rapier`), so the points' normal rates are taken
+    /// current (a link's from the multibody's generalised velocities) and their depths in that
+    /// coordinate. The velocity change due to other forces over the step is the last step's
+    /// measured change less what the pair's own force was predicted to do. Where the coupling
+    /// cannot be had (a link's multibody before its first step, more than [`MAX_POINTS`]
+    /// points) the pair's own force stays at the explicit midpoint.
+    fn apply(
+        &mut self,
+        points: &mut [ContactPoint],
+        record: &mut Option<HeldRecord>,
+        step: &HeldStep<'_>,
+    ) {
+        let HeldStep {
+            call: _,
+            law,
+            force_bodies,
+            band_m,
+            dt,
+            substeps,
+            multibody_joints,
+            bodies,
+            pair,
+        } = *step;
+        let h = dt / substeps as f64;
+        let [body_s, body_o] = pair;
+        for p in points.iter_mut() {
+            let mut v_n = 0.0;
+            for (body, sign) in [(body_o, 1.0), (body_s, -1.0)] {
+                let Some((rb, handle)) = body else {
+                    continue;
+                };
+                let link_velocity = if force_bodies.contains(&handle) {
+                    self.link_mass.velocity_along(
+                        multibody_joints,
+                        bodies,
+                        handle,
+                        p.point,
+                        p.normal,
+                    )
+                } else {
+                    None
+                };
+                let velocity = link_velocity.unwrap_or_else(|| {
+                    let com = rb.mass_properties().world_com.as_dvec3();
+                    (rb.linvel().as_dvec3() + rb.angvel().as_dvec3().cross(p.point - com))
+                        .dot(p.normal)
+                });
+                v_n += sign * velocity;
+            }
+            let old = p.relative_velocity.dot(p.normal);
+            p.relative_velocity += (v_n - old) * p.normal;
+            // Depth grows with the penetration rate −v_n.
+            p.depth_m += 0.5 * h * v_n;
+        }
+        // The pair's centre, weighted by depth: where its normal velocity is remembered.
+        let weight: f64 = points.iter().map(|p| p.depth_m.max(0.0)).sum();
+        let centre = |values: &mut dyn Iterator<Item = f64>| -> f64 {
+            if weight > 0.0 {
+                points
+                    .iter()
+                    .zip(values)
+                    .map(|(p, x)| p.depth_m.max(0.0) * x)
+                    .sum::<f64>()
+                    / weight
+            } else {
+                0.0
+            }
+        };
+        let v_centre = centre(&mut points.iter().map(|p| p.relative_velocity.dot(p.normal)));
+        let other_dv = record.filter(|r| r.call + 1 == step.call).map_or(0.0, |r| {
+            let dv = (v_centre - r.normal_velocity - r.own_dv) * (dt / r.dt);
+            if dv.is_finite() {
+                dv
+            } else {
+                0.0
+            }
+        });
+
+        let n = points.len();
+        self.shifts.clear();
+        self.shifts.resize(n, 0.0);
+        let mut coupled = n <= MAX_POINTS;
+        if coupled {
+            self.point_dirs.clear();
+            self.point_dirs
+                .extend(points.iter().map(|p| (p.point, p.normal)));
+            self.coupling.clear();
+            self.coupling.resize(n * n, 0.0);
+            for (rb, handle) in pair.into_iter().flatten() {
+                if force_bodies.contains(&handle) {
+                    coupled &= self.link_mass.add_coupling(
+                        multibody_joints,
+                        bodies,
+                        handle,
+                        &self.point_dirs,
+                        &mut self.coupling,
+                    );
+                } else if rb.is_dynamic() {
+                    for (i, &(pi, ni)) in self.point_dirs.iter().enumerate() {
+                        for (j, &(pj, nj)) in self.point_dirs.iter().enumerate() {
+                            self.coupling[i * n + j] += rigid_coupling(rb, pi, ni, pj, nj);
+                        }
+                    }
+                }
+            }
+        }
+        // Mean penetration rates over the step without the pair's own force: the present ones
+        // less half the velocity change everything else causes.
+        self.rates.clear();
+        self.rates.extend(
+            points
+                .iter()
+                .map(|p| -p.relative_velocity.dot(p.normal) - 0.5 * other_dv),
+        );
+        // The solved rate lowerings are the pair's own share; the mean rates include the rest.
+        if coupled {
+            let mid = |p: &ContactPoint, rate: f64| p.depth_m + 0.5 * dt * rate;
+            let n_eff: f64 = points
+                .iter()
+                .zip(&self.rates)
+                .map(|(p, &r)| participation(mid(p, r), band_m))
+                .sum();
+            self.depths.clear();
+            self.depths.extend(points.iter().map(|p| p.depth_m));
+            midpoint_shifts(
+                law,
+                &self.depths,
+                &self.rates,
+                n_eff.max(1.0),
+                dt,
+                &self.coupling,
+                &mut self.shifts,
+            );
+        }
+        let own_shift = centre(&mut self.shifts.iter().copied());
+        for ((p, s), rate) in points.iter_mut().zip(&self.shifts).zip(&self.rates) {
+            let mean_rate = rate - s;
+            p.depth_m += 0.5 * dt * mean_rate;
+            let now = -p.relative_velocity.dot(p.normal);
+            p.relative_velocity += (now - mean_rate) * p.normal;
+        }
+        *record = Some(HeldRecord {
+            normal_velocity: v_centre,
+            own_dv: 2.0 * own_shift,
+            dt,
+            call: step.call,
+        });
     }
 }
 
@@ -640,14 +884,20 @@ fn velocity_at(
 /// Inverse effective mass of the body at `point` along the unit `dir`, 1/kg: what a unit impulse
 /// there changes the point's velocity by. Zero for a missing or non-dynamic body.
 fn inverse_mass_along(rb: Option<&RigidBody>, point: DVec3, dir: DVec3) -> f64 {
-    let Some(rb) = rb.filter(|rb| rb.is_dynamic()) else {
-        return 0.0;
-    };
+    match rb.filter(|rb| rb.is_dynamic()) {
+        Some(rb) => rigid_coupling(rb, point, dir, point, dir),
+        None => 0.0,
+    }
+}
+
+/// Velocity change of the rigid body's material point `pi` along `ni` per unit impulse at `pj`
+/// along `nj`, 1/kg.
+fn rigid_coupling(rb: &RigidBody, pi: DVec3, ni: DVec3, pj: DVec3, nj: DVec3) -> f64 {
     let mp = rb.mass_properties();
-    let r = point - mp.world_com.as_dvec3();
-    let r_x_d = r.cross(dir);
-    let angular = (mp.effective_world_inv_inertia * r_x_d.as_vec3()).as_dvec3();
-    dir.dot(mp.effective_inv_mass.as_dvec3() * dir) + r_x_d.dot(angular)
+    let com = mp.world_com.as_dvec3();
+    let (ri_x_n, rj_x_n) = ((pi - com).cross(ni), (pj - com).cross(nj));
+    let angular = (mp.effective_world_inv_inertia * rj_x_n.as_vec3()).as_dvec3();
+    ni.dot(mp.effective_inv_mass.as_dvec3() * nj) + ri_x_n.dot(angular)
 }
 
 /// Adds `force` at `point` to the body's accumulated wrench (dynamic bodies only).
@@ -786,6 +1036,13 @@ mod tests {
     use rapier3d::math::Vector;
     use rapier3d::prelude::{ColliderBuilder, RigidBodyBuilder};
 
+    fn params_for(dt: f64) -> IntegrationParameters {
+        IntegrationParameters {
+            dt: dt as f32,
+            ..IntegrationParameters::default()
+        }
+    }
+
     #[test]
     fn participation_is_one_inside_and_fades_over_the_band() {
         assert_eq!(participation(1e-4, 1e-3), 1.0);
@@ -866,7 +1123,14 @@ mod tests {
             .install(&mut colliders, pad, Material::rubber())
             .expect("compliant");
         let dt = 1e-3;
-        let samples = contacts.apply_forces(dt, &mut bodies, &colliders).to_vec();
+        let samples = contacts
+            .apply_forces(
+                &params_for(dt),
+                &mut bodies,
+                &colliders,
+                &MultibodyJointSet::new(),
+            )
+            .to_vec();
         assert_eq!(samples.len(), 1);
         let s = samples[0];
         // k·δ = 1e5 · 1e-3, at rest so no damping; along +y out of the pad, under the ball.
@@ -919,7 +1183,12 @@ mod tests {
         contacts
             .install(&mut colliders, upper, soft)
             .expect("compliant");
-        let samples = contacts.apply_forces(1e-3, &mut bodies, &colliders);
+        let samples = contacts.apply_forces(
+            &params_for(1e-3),
+            &mut bodies,
+            &colliders,
+            &MultibodyJointSet::new(),
+        );
         assert_eq!(samples.len(), 1, "{samples:?}");
         let s = samples[0];
         assert_eq!((s.surface, s.other), (lower, upper));

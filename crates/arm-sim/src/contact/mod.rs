@@ -29,6 +29,8 @@ pub mod compliant;
 pub mod error;
 pub mod hooks;
 pub mod hunt_crossley;
+mod implicit;
+mod link_mass;
 pub mod material;
 pub mod rigid_force;
 pub mod world;

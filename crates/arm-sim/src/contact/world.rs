@@ -121,8 +121,12 @@ impl ContactWorld {
         ) -> Result<(), E>,
     ) -> Result<&[ContactSample], E> {
         let dt = f64::from(self.integration_parameters.dt);
-        self.contacts
-            .apply_forces(dt, &mut self.bodies, &self.colliders);
+        self.contacts.apply_forces(
+            &self.integration_parameters,
+            &mut self.bodies,
+            &self.colliders,
+            &self.multibody_joints,
+        );
         before_rapier(
             &self.integration_parameters,
             &mut self.bodies,
