@@ -11,12 +11,14 @@
 //!   1 mm into the pad and it oscillates ±0.5 mm about that without lifting off, at `ω·dt` =
 //!   0.5, 1 and 1.4, for 2 s (160 to 450 periods). The energy `½·m_eff·v² + ½·k·δ̂² − F·δ̂`, with
 //!   `δ̂` the depth in the coordinate rapier's sub-steps are trapezoidal in (half a sub-step back
-//!   at the present velocity), must stay within 0.1 % of the oscillation's `½·k·A²`. The rule
-//!   conserves it exactly; what is left is f32 round-off in rapier's poses and velocities and the
-//!   pendulum's arc turning the normal (measured: 0.012 %, 0.033 %, 0.049 %). The reference is
-//!   taken after two steps: the velocity change the press causes is learnt from the step before,
-//!   so the first step in contact takes the press a step late (at `ω·dt` = 1.6 that kick brings
-//!   the ball near lift-off, at 1.8 it lifts it; the pair's own force has no such limit). The
+//!   at the present velocity), must stay within 0.1 % of the oscillation's energy (its largest
+//!   kinetic energy). The rule conserves it exactly; what is left is f32 round-off in rapier's
+//!   poses and velocities and the pendulum's arc turning the normal (measured: 0.021 %, 0.050 %,
+//!   0.050 %). The reference is taken after three steps: rapier computes the mass matrix at its
+//!   first step, so that step's force is at the explicit midpoint, and the velocity change the
+//!   press causes is learnt from the step before, so the next takes the press a step late. That
+//!   start-up kick changes the amplitude (by up to 19 % here); at `ω·dt` = 1.6 it brings the
+//!   ball near lift-off, at 1.8 it lifts it (the pair's own force has no such limit). The
 //!   explicit midpoint this replaced (the depth the present rate alone reaches by mid-step) lost
 //!   the oscillation's energy balance by 110 %, 457 % and 121 % at the same `ω·dt`.
 //! - **Impact** (`link_impact_peak_force`): the ball swings into the pad at 0.5 m/s, `ω·dt` =
@@ -149,32 +151,36 @@ fn held_contact_keeps_its_energy() {
                 - 0.5 * H * v;
             0.5 * m_eff * v * v + 0.5 * k * depth * depth - press * depth
         };
-        // The first steps have no record of the velocity change the press causes (it is learnt
-        // from the step before), so the reference is taken once the pair has one.
+        // The first step has no mass matrix yet (rapier computes it at its first step), so its
+        // force is at the explicit midpoint and nothing is learnt from it; the second has no
+        // record of the velocity change the press causes (learnt from the step before). The
+        // reference is taken once the pair has both.
         let mut lifted = false;
-        for _ in 0..2 {
+        for _ in 0..3 {
             lifted |= world.step().is_empty();
         }
         let e_ref = energy(&world);
-        let mut worst: f64 = 0.0;
+        let (mut worst, mut kinetic): (f64, f64) = (0.0, 0.0);
         for _ in 0..2000 {
             if world.step().is_empty() {
                 lifted = true;
                 break;
             }
             worst = worst.max((energy(&world) - e_ref).abs());
+            kinetic = kinetic.max(0.5 * m_eff * speed(&world, joint).powi(2));
         }
         println!(
-            "ω·dt = {omega_dt}: energy drift {:.3e} J of the oscillation's {:.3e} J ({:.4} %)",
-            worst,
-            oscillation,
-            100.0 * worst / oscillation
+            "ω·dt = {omega_dt}: energy drift {worst:.3e} J of the oscillation's {kinetic:.3e} J \
+             ({:.4} %; nominal {oscillation:.3e} J)",
+            100.0 * worst / kinetic
         );
         assert!(!lifted, "ω·dt = {omega_dt}: the ball left the pad");
+        // The start-up kick changes the amplitude; the oscillation's energy is its largest
+        // kinetic energy.
         assert!(
-            worst < 1e-3 * oscillation,
+            worst < 1e-3 * kinetic,
             "ω·dt = {omega_dt}: energy drift {:.4} % of the oscillation",
-            100.0 * worst / oscillation
+            100.0 * worst / kinetic
         );
     }
 }

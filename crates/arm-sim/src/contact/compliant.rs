@@ -97,7 +97,8 @@ pub struct ContactSample {
     pub penetration_m: f64,
     /// Penetration rate, m/s, positive pressing in: the penetrating points' rates weighted by
     /// their elastic forces, from the bodies' displacement over the last step (see the module
-    /// documentation).
+    /// documentation); for a pair on a multibody link, the mean rate over the coming step that
+    /// its held force was taken at.
     pub penetration_rate_m_s: f64,
     /// Point of application, world frame, m: the centre of pressure of the contact points (their
     /// elastic-force-weighted centre while the normal force is zero).
@@ -706,8 +707,16 @@ impl MidpointScratch {
             bodies,
             pair,
         } = *step;
-        let h = dt / substeps as f64;
         let [body_s, body_o] = pair;
+        // As the SEA coupling counts them: rapier's sub-steps plus the most extra iterations a
+        // body of the pair asks for (an island's bodies all take its largest).
+        let extra = pair
+            .iter()
+            .flatten()
+            .map(|(rb, _)| rb.additional_solver_iterations())
+            .max()
+            .unwrap_or(0);
+        let h = dt / (substeps + extra) as f64;
         for p in points.iter_mut() {
             let mut v_n = 0.0;
             for (body, sign) in [(body_o, 1.0), (body_s, -1.0)] {
@@ -781,9 +790,12 @@ impl MidpointScratch {
                         &mut self.coupling,
                     );
                 } else if rb.is_dynamic() {
+                    // A free body takes the pair's force as an impulse at the step's start, so
+                    // its mean velocity over the step moves by the whole `dt·W·F`, twice a
+                    // held body's share.
                     for (i, &(pi, ni)) in self.point_dirs.iter().enumerate() {
                         for (j, &(pj, nj)) in self.point_dirs.iter().enumerate() {
-                            self.coupling[i * n + j] += rigid_coupling(rb, pi, ni, pj, nj);
+                            self.coupling[i * n + j] += 2.0 * rigid_coupling(rb, pi, ni, pj, nj);
                         }
                     }
                 }
@@ -807,7 +819,7 @@ impl MidpointScratch {
                 .sum();
             self.depths.clear();
             self.depths.extend(points.iter().map(|p| p.depth_m));
-            midpoint_shifts(
+            coupled = midpoint_shifts(
                 law,
                 &self.depths,
                 &self.rates,
@@ -824,7 +836,9 @@ impl MidpointScratch {
             let now = -p.relative_velocity.dot(p.normal);
             p.relative_velocity += (now - mean_rate) * p.normal;
         }
-        *record = Some(HeldRecord {
+        // Without a solved own share (or a centre) the next step could not tell the pair's own
+        // velocity change from the rest's: remember nothing.
+        *record = (coupled && weight > 0.0).then_some(HeldRecord {
             normal_velocity: v_centre,
             own_dv: 2.0 * own_shift,
             dt,

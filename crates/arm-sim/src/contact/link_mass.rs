@@ -54,7 +54,10 @@ impl LinkInverseMass {
         }
         let r = point - rb.mass_properties().world_com.as_dvec3();
         let r_x_n = r.cross(dir);
-        self.u.resize_vertically_mut(ndofs, 0.0);
+        // (nalgebra's resize clones; a new vector only when the size changes.)
+        if self.u.len() != ndofs {
+            self.u = DVector::zeros(ndofs);
+        }
         for j in 0..ndofs {
             let c = |k: usize| f64::from(jac[(k, j)]);
             let lin = DVec3::new(c(0), c(1), c(2));
@@ -125,7 +128,9 @@ impl LinkInverseMass {
                 self.rows.clear();
                 self.solved.clear();
             }
-            self.x.resize_vertically_mut(ndofs, 0.0);
+            if self.x.len() != ndofs {
+                self.x = DVector::zeros(ndofs);
+            }
             self.x.copy_from(&self.u);
             if !mb.inv_augmented_mass().solve_mut(&mut self.x) {
                 return false;

@@ -127,11 +127,16 @@ impl ContactWorld {
             &self.colliders,
             &self.multibody_joints,
         );
-        before_rapier(
+        if let Err(e) = before_rapier(
             &self.integration_parameters,
             &mut self.bodies,
             &mut self.multibody_joints,
-        )?;
+        ) {
+            // rapier will not step: what the contacts remember of this step (poses, held
+            // pairs' velocities) must not be read as the motion of one.
+            self.contacts.forget_motion();
+            return Err(e);
+        }
         let gravity = DVec3::from_array(self.gravity_m_s2).as_vec3();
         self.pipeline.step(
             gravity,

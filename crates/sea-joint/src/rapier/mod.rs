@@ -316,6 +316,8 @@ pub struct Attachment {
     joint: SeaJoint,
     /// A copy of the joint's mechanics for the prediction (see [`Probe::mean_torque`]).
     mech: Mechanics,
+    /// Set when the joint was handed out mutably: `mech` is copied again at the next step.
+    mech_stale: bool,
     last: Option<LastStep>,
     /// The torque this attachment put on (child, parent) at the last `apply`, to take back.
     applied: Option<(RigidBodyHandle, RigidBodyHandle, Vector)>,
@@ -349,6 +351,8 @@ impl Attachment {
 
     /// The SEA, to command or reset it.
     pub fn joint_mut(&mut self) -> &mut SeaJoint {
+        // The joint may be replaced by one with other parameters: copy its mechanics afresh.
+        self.mech_stale = true;
         &mut self.joint
     }
 
@@ -630,6 +634,7 @@ impl SeaDrive {
             handle,
             axis,
             mech: joint.mechanics().clone(),
+            mech_stale: false,
             joint,
             last: None,
             applied: None,
@@ -683,7 +688,7 @@ impl SeaDrive {
 
     /// The SEA of an attachment, to command or reset it.
     pub fn joint_mut(&mut self, id: AttachmentId) -> Option<&mut SeaJoint> {
-        self.attachments.get_mut(id.0).map(|a| &mut a.joint)
+        self.attachments.get_mut(id.0).map(Attachment::joint_mut)
     }
 
     /// The attachment with this name, if any.
@@ -928,6 +933,11 @@ fn drive_multibody(
     // The attached DOFs: state, shifted angle, joint model, velocity change from other forces.
     scratch.work.clear();
     for &ai in &scratch.group {
+        if attachments[ai].mech_stale {
+            let att = &mut attachments[ai];
+            att.mech = att.joint.mechanics().clone();
+            att.mech_stale = false;
+        }
         let att = &attachments[ai];
         let unknown = || RapierAdapterError::UnknownHandle {
             name: att.name.clone(),
