@@ -107,6 +107,8 @@ fn oscillate(params: ActuatorParams, coupling: Coupling, seconds: f64) -> Run {
         prev_w = w;
     }
     assert_eq!(drive.prediction_fallbacks(), 0);
+    // Backlash band crossings included, every prediction converges.
+    assert_eq!(drive.prediction_unconverged(), 0);
     run
 }
 

@@ -130,6 +130,10 @@ const FD_STEP: f64 = 1e-6;
 /// The prediction has converged when every residual of the mean-velocity equation is below this
 /// times `1 + |v̄|` (rad/s): a thousand times the round-off of the residual itself.
 const RESIDUAL_TOL: f64 = 1e-12;
+/// A prediction that ends its iterations with a relative residual above this counts as
+/// unconverged ([`SeaDrive::prediction_unconverged`]). Between [`RESIDUAL_TOL`] and this is
+/// round-off: iterations that stall at 2e-12 to 5e-12 were seen in the arm's collisions.
+const UNCONVERGED_TOL: f64 = 1e-9;
 /// A Newton update smaller than this times `1 + |v̄|` is too short for a secant slope (its
 /// torque difference would be mostly round-off); the previous slope is kept.
 const SECANT_MIN_STEP: f64 = 1e-7;
@@ -397,6 +401,9 @@ struct Work {
     predicted_torque: f64,
     /// `−∂τ̄/∂v̄`, N·m·s/rad; NaN until known this step.
     sensitivity: f64,
+    /// The Newton iterate with the smallest residual so far, and its torque.
+    best_velocity: f64,
+    best_torque: f64,
     other_dv: f64,
     torque: f64,
     child: RigidBodyHandle,
@@ -425,6 +432,7 @@ pub struct SeaDrive {
     substeps: Option<usize>,
     coupling: Coupling,
     fallbacks: u64,
+    unconverged: u64,
     scratch: Scratch,
 }
 
@@ -504,6 +512,15 @@ impl SeaDrive {
     /// after building to avoid even that).
     pub fn prediction_fallbacks(&self) -> u64 {
         self.fallbacks
+    }
+
+    /// How many multibody steps ended the velocity prediction's Newton iteration without
+    /// converging (a relative residual above 1e-9 left by a band crossing or stiction event the
+    /// secants did not resolve). Every step that stops short of convergence uses the iterate
+    /// with the smallest residual. Expected to stay 0 (it does in every shipped scenario): a
+    /// count that grows means the model and the engine disagree.
+    pub fn prediction_unconverged(&self) -> u64 {
+        self.unconverged
     }
 
     /// The sub-step override, if any.
@@ -730,6 +747,7 @@ impl SeaDrive {
             substeps,
             coupling,
             fallbacks,
+            unconverged,
             scratch,
         } = self;
         // Check every attachment's multibody, and take back the torques of the last step.
@@ -800,7 +818,11 @@ impl SeaDrive {
                 num_solver_iterations: params.num_solver_iterations,
                 coupling: *coupling,
             };
-            drive_multibody(attachments, scratch, &settings, fallbacks, mb, bodies)?;
+            let counters = Counters {
+                fallbacks: &mut *fallbacks,
+                unconverged: &mut *unconverged,
+            };
+            drive_multibody(attachments, scratch, &settings, counters, mb, bodies)?;
         }
         Ok(())
     }
@@ -815,12 +837,18 @@ struct StepSettings {
     coupling: Coupling,
 }
 
+/// The drive's diagnostic counters, lent to one multibody's step.
+struct Counters<'a> {
+    fallbacks: &'a mut u64,
+    unconverged: &'a mut u64,
+}
+
 /// One step of the attachments in `scratch.group`, all on the multibody `mb`.
 fn drive_multibody(
     attachments: &mut [Attachment],
     scratch: &mut Scratch,
     settings: &StepSettings,
-    fallbacks: &mut u64,
+    counters: Counters<'_>,
     mb: &mut Multibody,
     bodies: &mut RigidBodySet,
 ) -> Result<(), RapierAdapterError> {
@@ -927,7 +955,7 @@ fn drive_multibody(
     // zero): the prediction is then skipped for this step.
     let mass_ok = cholesky(&mut scratch.mass, nr);
     if !mass_ok {
-        *fallbacks += 1;
+        *counters.fallbacks += 1;
     }
 
     // The attached DOFs: state, shifted angle, joint model, velocity change from other forces.
@@ -1000,6 +1028,8 @@ fn drive_multibody(
             probe: Probe::new(&att.joint),
             mean_velocity: velocity,
             predicted_torque: 0.0,
+            best_velocity: velocity,
+            best_torque: 0.0,
             sensitivity: att
                 .last
                 .filter(|l| l.dt == dt)
@@ -1043,8 +1073,11 @@ fn drive_multibody(
                     .mean_torque(mech, wk.shifted_angle, wk.mean_velocity, dt);
         }
         scratch.rhs.resize(na, 0.0);
-        for _ in 0..NEWTON_ITERATIONS {
-            let mut converged = true;
+        // The largest relative residual seen so far; its iterate is kept in `best_*`.
+        let mut best = f64::INFINITY;
+        let mut converged = false;
+        for iteration in 0..=NEWTON_ITERATIONS {
+            let mut norm: f64 = 0.0;
             for a in 0..na {
                 let w_tau: f64 = (0..na)
                     .map(|c| scratch.w[a * na + c] * scratch.work[c].predicted_torque)
@@ -1052,12 +1085,21 @@ fn drive_multibody(
                 let wk = &scratch.work[a];
                 let residual =
                     wk.mean_velocity - wk.velocity - 0.5 * wk.other_dv - 0.5 * dt * w_tau;
-                converged &= residual.abs() <= RESIDUAL_TOL * (1.0 + wk.mean_velocity.abs());
+                norm = norm.max(residual.abs() / (1.0 + wk.mean_velocity.abs()));
                 scratch.rhs[a] = -residual;
             }
-            if converged {
+            if norm < best {
+                best = norm;
+                for wk in scratch.work.iter_mut() {
+                    wk.best_velocity = wk.mean_velocity;
+                    wk.best_torque = wk.predicted_torque;
+                }
+            }
+            converged = norm <= RESIDUAL_TOL;
+            if converged || iteration == NEWTON_ITERATIONS {
                 break;
             }
+
             for wk in scratch.work.iter_mut() {
                 if !wk.sensitivity.is_finite() {
                     let mech = &attachments[wk.attachment].mech;
@@ -1094,6 +1136,17 @@ fn drive_multibody(
                 }
                 wk.mean_velocity = v;
                 wk.predicted_torque = tau;
+            }
+        }
+        if !converged {
+            // Band crossings or stiction can defeat Newton; take the best iterate seen rather
+            // than the last.
+            if best > UNCONVERGED_TOL {
+                *counters.unconverged += 1;
+            }
+            for wk in scratch.work.iter_mut() {
+                wk.mean_velocity = wk.best_velocity;
+                wk.predicted_torque = wk.best_torque;
             }
         }
     }
