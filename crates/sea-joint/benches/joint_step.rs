@@ -1,7 +1,8 @@
 //! One joint's `step` per 1 ms controller tick: the cost an engine pays per SEA per step.
 //!
 //! Run with `cargo bench -p sea-joint --bench joint_step`. Cases: the full williamson1995 preset
-//! with its sensor noise on, the same with the noise off, and the ideal case (ideal current drive,
+//! with its sensor noise on, the same with the noise off, the preset with one internal sub-step
+//! per 1 ms tick (`integrator.max_substep_s` = 1 ms), and the ideal case (ideal current drive,
 //! ideal sensors, no losses). The load swings sinusoidally so every regime is visited.
 
 use criterion::{criterion_group, criterion_main, Criterion};
