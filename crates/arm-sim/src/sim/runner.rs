@@ -95,6 +95,9 @@ pub struct RunResult {
     pub joints: Vec<JointMetrics>,
     /// The scenario's limits that were breached, in words.
     pub breaches: Vec<String>,
+    /// Steps whose SEA velocity prediction ended its Newton iteration unconverged
+    /// (`SeaDrive::prediction_unconverged`): a health check of the coupling, expected to be 0.
+    pub prediction_unconverged: u64,
     /// Wall-clock time of the stepping, s.
     pub wall_time_s: f64,
     /// The log written, if any.
@@ -348,6 +351,7 @@ fn run_loop(
         contacts,
         joints,
         breaches,
+        prediction_unconverged: world.drive.prediction_unconverged(),
         wall_time_s: wall,
         log: None,
         series,
