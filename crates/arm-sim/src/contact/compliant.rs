@@ -207,9 +207,10 @@ pub struct CompliantContacts {
 #[derive(Debug, Clone, Default)]
 struct MidpointScratch {
     link_mass: LinkInverseMass,
-    /// The points' positions and normals, their coupling, depths, rates and the solved rate
-    /// lowerings.
+    /// The points' positions and normals, their separation velocities (m/s), coupling,
+    /// depths, rates and the solved rate lowerings.
     point_dirs: Vec<(DVec3, DVec3)>,
+    normal_velocities: Vec<f64>,
     coupling: Vec<f64>,
     depths: Vec<f64>,
     rates: Vec<f64>,
@@ -717,30 +718,60 @@ impl MidpointScratch {
             .max()
             .unwrap_or(0);
         let h = dt / (substeps + extra) as f64;
-        for p in points.iter_mut() {
-            let mut v_n = 0.0;
-            for (body, sign) in [(body_o, 1.0), (body_s, -1.0)] {
-                let Some((rb, handle)) = body else {
-                    continue;
-                };
-                let link_velocity = if force_bodies.contains(&handle) {
-                    self.link_mass.velocity_along(
-                        multibody_joints,
-                        bodies,
-                        handle,
-                        p.point,
-                        p.normal,
-                    )
-                } else {
-                    None
-                };
-                let velocity = link_velocity.unwrap_or_else(|| {
-                    let com = rb.mass_properties().world_com.as_dvec3();
-                    (rb.linvel().as_dvec3() + rb.angvel().as_dvec3().cross(p.point - com))
-                        .dot(p.normal)
-                });
-                v_n += sign * velocity;
+        // Each body's share of the points' separation velocities and, for up to MAX_POINTS
+        // points, of their coupling; a link's rows are computed once for both.
+        let n = points.len();
+        let mut coupled = n <= MAX_POINTS;
+        self.point_dirs.clear();
+        self.point_dirs
+            .extend(points.iter().map(|p| (p.point, p.normal)));
+        self.normal_velocities.clear();
+        self.normal_velocities.resize(n, 0.0);
+        self.coupling.clear();
+        self.coupling.resize(if coupled { n * n } else { 0 }, 0.0);
+        for (body, sign) in [(body_s, -1.0), (body_o, 1.0)] {
+            let Some((rb, handle)) = body else {
+                continue;
+            };
+            let held = force_bodies.contains(&handle);
+            let link = if held {
+                self.link_mass
+                    .load(multibody_joints, bodies, handle, &self.point_dirs, coupled)
+            } else {
+                None
+            };
+            if let Some(solved) = link {
+                for (v, link_v) in self
+                    .normal_velocities
+                    .iter_mut()
+                    .zip(self.link_mass.velocities())
+                {
+                    *v += sign * link_v;
+                }
+                coupled = coupled && solved && self.link_mass.add_coupling(&mut self.coupling);
+                continue;
             }
+            let com = rb.mass_properties().world_com.as_dvec3();
+            for (v, &(point, normal)) in self.normal_velocities.iter_mut().zip(&self.point_dirs) {
+                *v += sign
+                    * (rb.linvel().as_dvec3() + rb.angvel().as_dvec3().cross(point - com))
+                        .dot(normal);
+            }
+            if held {
+                // A held body that is not a usable link: no coupling for the pair.
+                coupled = false;
+            } else if coupled && rb.is_dynamic() {
+                // A free body takes the pair's force as an impulse at the step's start, so its
+                // mean velocity over the step moves by the whole `dt·W·F`, twice a held body's
+                // share.
+                for (i, &(pi, ni)) in self.point_dirs.iter().enumerate() {
+                    for (j, &(pj, nj)) in self.point_dirs.iter().enumerate() {
+                        self.coupling[i * n + j] += 2.0 * rigid_coupling(rb, pi, ni, pj, nj);
+                    }
+                }
+            }
+        }
+        for (p, &v_n) in points.iter_mut().zip(&self.normal_velocities) {
             let old = p.relative_velocity.dot(p.normal);
             p.relative_velocity += (v_n - old) * p.normal;
             // Depth grows with the penetration rate −v_n.
@@ -770,37 +801,8 @@ impl MidpointScratch {
             }
         });
 
-        let n = points.len();
         self.shifts.clear();
         self.shifts.resize(n, 0.0);
-        let mut coupled = n <= MAX_POINTS;
-        if coupled {
-            self.point_dirs.clear();
-            self.point_dirs
-                .extend(points.iter().map(|p| (p.point, p.normal)));
-            self.coupling.clear();
-            self.coupling.resize(n * n, 0.0);
-            for (rb, handle) in pair.into_iter().flatten() {
-                if force_bodies.contains(&handle) {
-                    coupled &= self.link_mass.add_coupling(
-                        multibody_joints,
-                        bodies,
-                        handle,
-                        &self.point_dirs,
-                        &mut self.coupling,
-                    );
-                } else if rb.is_dynamic() {
-                    // A free body takes the pair's force as an impulse at the step's start, so
-                    // its mean velocity over the step moves by the whole `dt·W·F`, twice a
-                    // held body's share.
-                    for (i, &(pi, ni)) in self.point_dirs.iter().enumerate() {
-                        for (j, &(pj, nj)) in self.point_dirs.iter().enumerate() {
-                            self.coupling[i * n + j] += 2.0 * rigid_coupling(rb, pi, ni, pj, nj);
-                        }
-                    }
-                }
-            }
-        }
         // Mean penetration rates over the step without the pair's own force: the present ones
         // less half the velocity change everything else causes.
         self.rates.clear();
