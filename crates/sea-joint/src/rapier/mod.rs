@@ -431,8 +431,7 @@ pub struct SeaDrive {
     attachments: Vec<Attachment>,
     substeps: Option<usize>,
     coupling: Coupling,
-    fallbacks: u64,
-    unconverged: u64,
+    counters: Counters,
     scratch: Scratch,
 }
 
@@ -511,7 +510,7 @@ impl SeaDrive {
     /// computed its mass properties yet (call `RigidBody::recompute_mass_properties_from_colliders`
     /// after building to avoid even that).
     pub fn prediction_fallbacks(&self) -> u64 {
-        self.fallbacks
+        self.counters.fallbacks
     }
 
     /// How many multibody steps ended the velocity prediction's Newton iteration without
@@ -520,7 +519,7 @@ impl SeaDrive {
     /// with the smallest residual. Expected to stay 0 (it does in every shipped scenario): a
     /// count that grows means the model and the engine disagree.
     pub fn prediction_unconverged(&self) -> u64 {
-        self.unconverged
+        self.counters.unconverged
     }
 
     /// The sub-step override, if any.
@@ -746,8 +745,7 @@ impl SeaDrive {
             attachments,
             substeps,
             coupling,
-            fallbacks,
-            unconverged,
+            counters,
             scratch,
         } = self;
         // Check every attachment's multibody, and take back the torques of the last step.
@@ -818,10 +816,6 @@ impl SeaDrive {
                 num_solver_iterations: params.num_solver_iterations,
                 coupling: *coupling,
             };
-            let counters = Counters {
-                fallbacks: &mut *fallbacks,
-                unconverged: &mut *unconverged,
-            };
             drive_multibody(attachments, scratch, &settings, counters, mb, bodies)?;
         }
         Ok(())
@@ -837,10 +831,12 @@ struct StepSettings {
     coupling: Coupling,
 }
 
-/// The drive's diagnostic counters, lent to one multibody's step.
-struct Counters<'a> {
-    fallbacks: &'a mut u64,
-    unconverged: &'a mut u64,
+/// The drive's diagnostic counters (see [`SeaDrive::prediction_fallbacks`] and
+/// [`SeaDrive::prediction_unconverged`]).
+#[derive(Debug, Clone, Copy, Default)]
+struct Counters {
+    fallbacks: u64,
+    unconverged: u64,
 }
 
 /// One step of the attachments in `scratch.group`, all on the multibody `mb`.
@@ -848,7 +844,7 @@ fn drive_multibody(
     attachments: &mut [Attachment],
     scratch: &mut Scratch,
     settings: &StepSettings,
-    counters: Counters<'_>,
+    counters: &mut Counters,
     mb: &mut Multibody,
     bodies: &mut RigidBodySet,
 ) -> Result<(), RapierAdapterError> {
@@ -955,7 +951,7 @@ fn drive_multibody(
     // zero): the prediction is then skipped for this step.
     let mass_ok = cholesky(&mut scratch.mass, nr);
     if !mass_ok {
-        *counters.fallbacks += 1;
+        counters.fallbacks += 1;
     }
 
     // The attached DOFs: state, shifted angle, joint model, velocity change from other forces.
@@ -1142,7 +1138,7 @@ fn drive_multibody(
             // Band crossings or stiction can defeat Newton; take the best iterate seen rather
             // than the last.
             if best > UNCONVERGED_TOL {
-                *counters.unconverged += 1;
+                counters.unconverged += 1;
             }
             for wk in scratch.work.iter_mut() {
                 wk.mean_velocity = wk.best_velocity;
