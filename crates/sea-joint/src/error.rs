@@ -63,6 +63,12 @@ pub enum SeaError {
         /// The parser's message, which names the field and line.
         message: String,
     },
+    /// Actuator TOML text (not from a file) that does not parse.
+    #[error("cannot parse actuator TOML: {message}")]
+    ParseText {
+        /// The parser's message, which names the field and line.
+        message: String,
+    },
     /// A parameter in a file is out of range.
     #[error("in actuator file `{path}`: {source}")]
     InvalidFile {

@@ -12,11 +12,14 @@
 //! - [`SeaJoint`]: the steppable joint; [`Command`] says what it should do.
 //! - [`params`]: what an actuator is (immutable, validated, serde).
 //! - [`preset`]: the thesis's actuator, every number with its section.
+//! - [`coupling`]: the energy-consistent step that couples joints to any engine's articulated
+//!   body (the shifted angle and the implicitly predicted mean velocity).
 //! - [`analysis`]: transfer functions, impedance, passivity, performance limits, spring sizing.
 //! - `rapier` (feature `rapier`): drives revolute DOFs of rapier3d multibody joints with SEAs.
 #![warn(missing_docs)]
 
 pub mod analysis;
+pub mod coupling;
 pub mod error;
 mod joint;
 pub mod params;
@@ -27,8 +30,8 @@ mod rng;
 
 pub use error::{ParamError, SeaError};
 pub use joint::{
-    Command, ControllerTelemetry, EnergyLedger, JointEvents, JointStats, LimitMonitor, SeaJoint,
-    SensorReading, StepError,
+    Command, ControllerTelemetry, EnergyLedger, JointEvents, JointReset, JointStats, LimitMonitor,
+    SeaJoint, SensorReading, StateError, StepError,
 };
 pub use params::ActuatorParams;
 pub use preset::{preset, williamson1995, PRESET_NAMES};

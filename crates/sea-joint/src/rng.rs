@@ -11,7 +11,38 @@ pub(crate) struct NoiseRng {
     spare: Option<f64>,
 }
 
+use crate::joint::state::{Reader, StateError, Writer};
+
 impl NoiseRng {
+    /// Writes the generator's words and its cached deviate (flat state).
+    pub(crate) fn save(&self, w: &mut Writer<'_>) {
+        for x in self.s {
+            w.u64(x);
+        }
+        w.opt(self.spare);
+    }
+
+    /// Reads what [`NoiseRng::save`] wrote; refuses the all-zero state, from which xoshiro
+    /// only ever returns zero (and the Gaussian's rejection loop would never end).
+    pub(crate) fn load(&mut self, r: &mut Reader<'_>) -> Result<(), StateError> {
+        let at = r.position();
+        let mut s = [0u64; 4];
+        for x in &mut s {
+            *x = r.u64("noise generator word")?;
+        }
+        if s == [0; 4] {
+            return Err(StateError::Value {
+                index: at,
+                field: "noise generator word",
+                value: 0.0,
+                rule: "the four words must not all be zero",
+            });
+        }
+        self.s = s;
+        self.spare = r.opt("noise spare deviate")?;
+        Ok(())
+    }
+
     /// Seeds the four state words from `seed` through SplitMix64, as the xoshiro authors advise.
     pub(crate) fn new(seed: u64) -> Self {
         let mut x = seed;

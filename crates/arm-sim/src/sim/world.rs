@@ -277,20 +277,10 @@ impl ArmWorld {
                 .map(|j| s.arm.initial_pose_rad.get(&j.name).copied().unwrap_or(0.0))
                 .collect();
             let tau_g = model.gravity_torques_nm(&q, gravity_base_m_s2)?;
-            for ((dj, spec), (angle, tg)) in
-                joints.iter().zip(&model.joints).zip(q.iter().zip(&tau_g))
-            {
-                let p = &spec.actuator;
-                let load = -tg;
-                let k = if load >= 0.0 {
-                    p.spring.stiffness_positive_nm_per_rad
-                } else {
-                    p.spring.stiffness_negative_nm_per_rad
-                };
-                let band = 0.5 * p.gearbox.backlash_rad * load.signum();
-                let deflection = if load == 0.0 { 0.0 } else { load / k + band };
+            for (dj, (angle, tg)) in joints.iter().zip(q.iter().zip(&tau_g)) {
+                // The spring holds the gravity load: its torque on the link is −τ_g.
                 if let Some(j) = drive.joint_mut(dj.id) {
-                    j.reset(*angle, 0.0, deflection, 0.0)
+                    j.reset_holding(*angle, -tg)
                         .map_err(|source| SimError::Command {
                             joint: dj.name.clone(),
                             source,

@@ -7,6 +7,7 @@
 
 use super::command::Command;
 use super::sensors::SensorReading;
+use super::state::{Reader, StateError, Writer};
 use crate::params::{ActuatorParams, ControllerParams};
 use serde::{Deserialize, Serialize};
 
@@ -124,6 +125,100 @@ impl Controller {
             telemetry: ControllerTelemetry::default(),
             p: c,
         }
+    }
+
+    /// Writes the controller's state (flat state, see `state.rs`).
+    pub(crate) fn save(&self, w: &mut Writer<'_>) {
+        for x in [
+            self.q,
+            self.next_vel_time,
+            self.last_vel_time,
+            self.last_vel_angle,
+            self.motor_vel,
+            self.last_load_vel,
+            self.load_acc,
+            self.td_prev[0],
+            self.td_prev[1],
+        ] {
+            w.f64(x);
+        }
+        let t = &self.telemetry;
+        w.u64(t.tick);
+        for x in [
+            t.time_s,
+            t.desired_torque_nm,
+            t.sensed_torque_nm,
+            t.sensed_torque_rate_nm_per_s,
+            t.motor_torque_command_nm,
+            t.current_command_a,
+            t.motor_velocity_estimate_rad_s,
+            t.load_angle_estimate_rad,
+            t.load_velocity_estimate_rad_s,
+            t.load_acceleration_estimate_rad_s2,
+            t.integral_nm,
+        ] {
+            w.f64(x);
+        }
+        w.bool(t.current_limited);
+        w.f64(t.pwm_duty);
+    }
+
+    /// Reads what [`Controller::save`] wrote.
+    pub(crate) fn load(&mut self, r: &mut Reader<'_>) -> Result<(), StateError> {
+        self.q = r.f64("controller integral state")?;
+        self.next_vel_time = r.f64("controller next velocity sample")?;
+        self.last_vel_time = r.f64("controller last velocity sample")?;
+        self.last_vel_angle = r.f64("controller last velocity angle")?;
+        self.motor_vel = r.f64("controller motor velocity")?;
+        self.last_load_vel = r.f64("controller last load velocity")?;
+        self.load_acc = r.f64("controller load acceleration")?;
+        self.td_prev[0] = r.f64("controller desired torque history")?;
+        self.td_prev[1] = r.f64("controller desired torque history")?;
+        let t = &mut self.telemetry;
+        t.tick = r.u64("telemetry tick")?;
+        for (x, name) in [
+            (&mut t.time_s, "telemetry.time_s"),
+            (&mut t.desired_torque_nm, "telemetry.desired_torque_nm"),
+            (&mut t.sensed_torque_nm, "telemetry.sensed_torque_nm"),
+            (
+                &mut t.sensed_torque_rate_nm_per_s,
+                "telemetry.sensed_torque_rate_nm_per_s",
+            ),
+            (
+                &mut t.motor_torque_command_nm,
+                "telemetry.motor_torque_command_nm",
+            ),
+            (&mut t.current_command_a, "telemetry.current_command_a"),
+            (
+                &mut t.motor_velocity_estimate_rad_s,
+                "telemetry.motor_velocity_estimate_rad_s",
+            ),
+            (
+                &mut t.load_angle_estimate_rad,
+                "telemetry.load_angle_estimate_rad",
+            ),
+            (
+                &mut t.load_velocity_estimate_rad_s,
+                "telemetry.load_velocity_estimate_rad_s",
+            ),
+            (
+                &mut t.load_acceleration_estimate_rad_s2,
+                "telemetry.load_acceleration_estimate_rad_s2",
+            ),
+            (&mut t.integral_nm, "telemetry.integral_nm"),
+        ] {
+            *x = r.f64(name)?;
+        }
+        t.current_limited = r.bool("telemetry.current_limited")?;
+        t.pwm_duty = r.f64("telemetry.pwm_duty")?;
+        Ok(())
+    }
+
+    /// Whether the encoder's next velocity sample is within two of its periods (plus one
+    /// controller period) of `time_s`: otherwise the catch-up loop of the next tick would run
+    /// for as long as the gap.
+    pub(crate) fn velocity_clock_near(&self, time_s: f64, period: f64) -> bool {
+        (self.next_vel_time - time_s).abs() <= 2.0 * self.vel_period + period
     }
 
     /// One tick at time `t`: returns the desired winding current, A.

@@ -37,8 +37,10 @@ pub(crate) struct Mechanics {
     damping: f64,
     hysteresis: f64,
     friction_on: bool,
-    /// Last `(w, dt, sin, cos)` computed by [`Mechanics::rotation`].
-    rotation_cache: std::cell::Cell<(f64, f64, f64, f64)>,
+    /// Last `(w, dt, sin, cos)` computed by [`Mechanics::rotation`]. A plain field (not a
+    /// `Cell`), so the joint is `Sync`; it is part of the joint's flat state, since whether a
+    /// pair is reused decides the last bits of the next segment.
+    pub(crate) rotation_cache: (f64, f64, f64, f64),
 }
 
 /// Motor-side state.
@@ -101,7 +103,7 @@ impl Mechanics {
             damping: p.spring.damping_nm_s_per_rad,
             hysteresis: p.spring.hysteresis_nm,
             friction_on: f.stiction_nm > 0.0 || f.coulomb_nm > 0.0,
-            rotation_cache: std::cell::Cell::new((0.0, 0.0, 0.0, 1.0)),
+            rotation_cache: (0.0, 0.0, 0.0, 1.0),
         }
     }
 
@@ -161,7 +163,7 @@ impl Mechanics {
     /// Advances the motor side by `h` under a constant applied torque `force` (N·m at the joint)
     /// while the load moves from `theta_l0` at constant `omega_l`.
     pub(crate) fn advance(
-        &self,
+        &mut self,
         s: &mut MechState,
         h: f64,
         force: f64,
@@ -272,7 +274,7 @@ impl Mechanics {
 
     /// The exact conservative step with Coulomb friction and stiction as regimes.
     fn exact(
-        &self,
+        &mut self,
         s: &mut MechState,
         h: f64,
         force: f64,
@@ -365,13 +367,13 @@ impl Mechanics {
     /// `sin(w·dt), cos(w·dt)`, reusing the last pair while the segment length repeats (it
     /// almost always does). Any pair from one angle keeps the rotation exact, so reusing it for
     /// a length that differs by 1e-12 only moves the segment's end by as much.
-    fn rotation(&self, w: f64, dt: f64) -> (f64, f64) {
-        let c = self.rotation_cache.get();
+    fn rotation(&mut self, w: f64, dt: f64) -> (f64, f64) {
+        let c = self.rotation_cache;
         if c.0.to_bits() == w.to_bits() && (c.1 - dt).abs() <= 1e-12 * dt {
             return (c.2, c.3);
         }
         let (sn, cs) = (w * dt).sin_cos();
-        self.rotation_cache.set((w, dt, sn, cs));
+        self.rotation_cache = (w, dt, sn, cs);
         (sn, cs)
     }
 
@@ -388,7 +390,7 @@ impl Mechanics {
     /// torque `fk` (signed, opposing the motion). Returns its duration and why it ended.
     #[allow(clippy::too_many_arguments)]
     fn segment(
-        &self,
+        &mut self,
         s: &mut MechState,
         r: Spring,
         rem: f64,

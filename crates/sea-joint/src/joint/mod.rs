@@ -13,13 +13,16 @@ mod energy;
 mod events;
 pub(crate) mod mechanics;
 mod sensors;
+pub(crate) mod state;
 
 pub use command::Command;
 pub use controller::ControllerTelemetry;
 pub use energy::EnergyLedger;
 pub use events::{JointEvents, JointStats, LimitMonitor};
 pub use sensors::SensorReading;
+pub use state::StateError;
 
+use crate::coupling::CouplingMemory;
 use crate::error::ParamError;
 use crate::params::{ActuatorParams, DriveMode};
 use controller::Controller;
@@ -50,10 +53,30 @@ pub enum StepError {
     BadCommand(Command),
 }
 
+/// The state [`SeaJoint::reset_to`] puts a joint in.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct JointReset {
+    /// Load angle, rad.
+    pub load_angle_rad: f64,
+    /// Load velocity, rad/s.
+    pub load_velocity_rad_s: f64,
+    /// Deflection `θ_m − θ_l`, backlash band included, rad.
+    pub deflection_rad: f64,
+    /// Motor-side velocity at the joint, rad/s.
+    pub motor_velocity_rad_s: f64,
+}
+
 /// A series elastic actuator joint with its embedded controller.
+///
+/// `Clone + Send + Sync`: a host may copy a joint, step joints of a bank on several threads,
+/// and save and restore one through its flat state ([`SeaJoint::write_state`]).
 #[derive(Debug, Clone)]
 pub struct SeaJoint {
     params: ActuatorParams,
+    /// Seed of the sensor noise, re-applied by every reset.
+    seed: u64,
+    /// Digest of `params`, which a flat state carries so it is never read into another actuator.
+    fingerprint: u64,
     mech: Mechanics,
     state: MechState,
     winding: Winding,
@@ -74,15 +97,29 @@ pub struct SeaJoint {
     initial_stored_j: f64,
     events: JointEvents,
     stats: JointStats,
+    /// What the coupled step keeps between steps ([`crate::coupling`]).
+    coupling: CouplingMemory,
+    /// Set by a new command or a reset: the coupling's copy of the mechanics is taken afresh at
+    /// the next coupled step. (This reproduces, bit for bit, the rapier adapter before the
+    /// coupling became a module, which re-copied it whenever the joint was handed out mutably.)
+    coupling_stale: bool,
 }
 
 impl SeaJoint {
-    /// Builds a joint at rest with zero spring twist and the load at angle 0.
+    /// Builds a joint at rest with zero spring twist and the load at angle 0; its sensor noise
+    /// is seeded from `params.sensors.seed`.
     pub fn new(params: ActuatorParams) -> Result<Self, ParamError> {
+        let seed = params.sensors.seed;
+        Self::with_seed(params, seed)
+    }
+
+    /// [`SeaJoint::new`] with the sensor noise seeded from `seed` instead: give each joint of a
+    /// bank its own seed, or they all see the same noise.
+    pub fn with_seed(params: ActuatorParams, seed: u64) -> Result<Self, ParamError> {
         params.validate()?;
         let mech = Mechanics::new(&params);
         let winding = Winding::new(&params.motor);
-        let sensors = Sensors::new(&params.sensors, params.gearbox.ratio, 0.0, 0.0);
+        let sensors = Sensors::new(&params.sensors, seed, params.gearbox.ratio, 0.0, 0.0);
         let controller = Controller::new(&params, 0.0);
         let idle = DriveCommand {
             output: DriveOutput::Current(0.0),
@@ -97,6 +134,10 @@ impl SeaJoint {
             },
         };
         Ok(Self {
+            seed,
+            fingerprint: state::fingerprint(&params),
+            coupling: CouplingMemory::new(mech.clone()),
+            coupling_stale: false,
             period: params.controller.period_s(),
             ratio: params.gearbox.ratio,
             torque_per_amp: params.gearbox.ratio * params.motor.torque_constant_nm_per_a,
@@ -127,7 +168,8 @@ impl SeaJoint {
 
     /// Places the load at `load_angle_rad` moving at `load_velocity_rad_s`, and the motor side
     /// at `load_angle_rad + deflection_rad` moving at `motor_velocity_rad_s`. Resets the
-    /// sensors' filters to the new torque, the controller, the clock, the ledger and the events.
+    /// sensors' filters to the new torque and re-seeds their noise from [`SeaJoint::seed`], and
+    /// resets the controller, the clock, the ledger and the events. The command is kept.
     pub fn reset(
         &mut self,
         load_angle_rad: f64,
@@ -135,28 +177,44 @@ impl SeaJoint {
         deflection_rad: f64,
         motor_velocity_rad_s: f64,
     ) -> Result<(), StepError> {
+        self.reset_to(
+            &JointReset {
+                load_angle_rad,
+                load_velocity_rad_s,
+                deflection_rad,
+                motor_velocity_rad_s,
+            },
+            None,
+        )
+    }
+
+    /// [`SeaJoint::reset`] from a named state; `seed`, if given, becomes the joint's noise seed.
+    pub fn reset_to(&mut self, to: &JointReset, seed: Option<u64>) -> Result<(), StepError> {
         let vals = [
-            load_angle_rad,
-            load_velocity_rad_s,
-            deflection_rad,
-            motor_velocity_rad_s,
+            to.load_angle_rad,
+            to.load_velocity_rad_s,
+            to.deflection_rad,
+            to.motor_velocity_rad_s,
         ];
         if vals.iter().any(|v| !v.is_finite()) {
             return Err(StepError::BadLoadState {
-                angle_rad: load_angle_rad,
-                velocity_rad_s: load_velocity_rad_s,
+                angle_rad: to.load_angle_rad,
+                velocity_rad_s: to.load_velocity_rad_s,
             });
         }
-        let theta = load_angle_rad + deflection_rad;
+        if let Some(seed) = seed {
+            self.seed = seed;
+        }
+        let theta = to.load_angle_rad + to.deflection_rad;
         self.state = MechState {
             theta,
-            omega: motor_velocity_rad_s,
+            omega: to.motor_velocity_rad_s,
             stuck: false,
         };
-        self.load_angle = load_angle_rad;
-        self.load_velocity = load_velocity_rad_s;
+        self.load_angle = to.load_angle_rad;
+        self.load_velocity = to.load_velocity_rad_s;
         let torque = self.load_torque_nm();
-        self.sensors = Sensors::new(&self.params.sensors, self.ratio, torque, theta);
+        self.sensors = Sensors::new(&self.params.sensors, self.seed, self.ratio, torque, theta);
         self.controller = Controller::new(&self.params, theta);
         self.winding = Winding::new(&self.params.motor);
         self.time_s = 0.0;
@@ -166,7 +224,39 @@ impl SeaJoint {
         self.events = JointEvents::default();
         self.stats = JointStats::default();
         self.initial_stored_j = self.stored_energy_j();
+        self.coupling_stale = true;
         Ok(())
+    }
+
+    /// Resets the joint at rest with the load at `load_angle_rad` and the spring twisted to
+    /// hold `torque_nm` on it (the twist of that torque's direction's stiffness, plus half the
+    /// backlash band taken up on that side): the start of a joint that holds a load against
+    /// gravity. The winding current is zero until the controller's first tick.
+    pub fn reset_holding(&mut self, load_angle_rad: f64, torque_nm: f64) -> Result<(), StepError> {
+        if !torque_nm.is_finite() {
+            return Err(StepError::BadLoadState {
+                angle_rad: load_angle_rad,
+                velocity_rad_s: 0.0,
+            });
+        }
+        let p = &self.params;
+        let k = if torque_nm >= 0.0 {
+            p.spring.stiffness_positive_nm_per_rad
+        } else {
+            p.spring.stiffness_negative_nm_per_rad
+        };
+        let band = 0.5 * p.gearbox.backlash_rad * torque_nm.signum();
+        let deflection = if torque_nm == 0.0 {
+            0.0
+        } else {
+            torque_nm / k + band
+        };
+        self.reset(load_angle_rad, 0.0, deflection, 0.0)
+    }
+
+    /// The seed of the sensor noise (applied at construction and at every reset).
+    pub fn seed(&self) -> u64 {
+        self.seed
     }
 
     /// Replaces the command; it takes effect at the next controller tick.
@@ -175,6 +265,7 @@ impl SeaJoint {
             return Err(StepError::BadCommand(command));
         }
         self.command = command;
+        self.coupling_stale = true;
         Ok(())
     }
 
@@ -374,21 +465,39 @@ impl SeaJoint {
         flows.load_impulse
     }
 
-    /// The motor side's mechanics (engine adapters build their step predictions on it).
-    #[cfg(feature = "rapier")]
-    pub(crate) fn mechanics(&self) -> &Mechanics {
-        &self.mech
-    }
-
     /// The motor side's state now.
-    #[cfg(feature = "rapier")]
     pub(crate) fn mech_state(&self) -> MechState {
         self.state
     }
 
+    /// The coupled step's memory of this joint.
+    pub(crate) fn coupling_memory(&self) -> &CouplingMemory {
+        &self.coupling
+    }
+
+    /// The coupled step's memory of this joint, mutably.
+    pub(crate) fn coupling_memory_mut(&mut self) -> &mut CouplingMemory {
+        &mut self.coupling
+    }
+
+    /// Takes the coupling's copy of the mechanics afresh if a command or reset came since the
+    /// last coupled step (see the `coupling_stale` field).
+    pub(crate) fn sync_coupling_model(&mut self) {
+        if self.coupling_stale {
+            self.coupling.mech = self.mech.clone();
+            self.coupling_stale = false;
+        }
+    }
+
+    /// Forgets the slope the coupled step learnt at the last step ([`crate::coupling`]); the
+    /// next coupled step estimates it afresh by a finite difference. Only the cost of that step
+    /// and the last bits of its result depend on it.
+    pub fn forget_coupling_history(&mut self) {
+        self.coupling.slope = None;
+    }
+
     /// Torque the gear train puts on the motor side at the joint with the present winding
     /// current, after the mesh efficiency for the present direction of power, N·m.
-    #[cfg(feature = "rapier")]
     pub(crate) fn gear_torque_nm(&self) -> f64 {
         let t_em = self.torque_per_amp * self.winding.current_a;
         t_em * self.efficiency_factor(t_em * self.state.omega)

@@ -1,6 +1,7 @@
 //! The strain-gauge torque sensor and the motor encoder, as the controller sees them.
 
 use super::electrics::quantise;
+use super::state::{Reader, StateError, Writer};
 use crate::params::SensorParams;
 use crate::rng::NoiseRng;
 use std::f64::consts::TAU;
@@ -85,6 +86,7 @@ pub(crate) struct Sensors {
 impl Sensors {
     pub(crate) fn new(
         p: &SensorParams,
+        seed: u64,
         gear_ratio: f64,
         initial_torque: f64,
         initial_motor_angle: f64,
@@ -110,7 +112,7 @@ impl Sensors {
             d_range: t.derivative_adc_range_v_per_s,
             counts_per_rad_joint,
             counter_mask,
-            rng: NoiseRng::new(p.seed),
+            rng: NoiseRng::new(seed),
             amp_foh: FohCoefficients::new(1e-3, 1.0 / (TAU * t.amplifier_cutoff_hz)),
             diff_foh: FohCoefficients::new(1e-3, 1.0 / (TAU * t.differentiator_cutoff_hz)),
             amp_v: v0,
@@ -140,6 +142,36 @@ impl Sensors {
         self.amp_v = a1;
         self.diff_lp_v = self.diff_foh.apply(self.diff_lp_v, a0, a1);
         self.last_torque = torque;
+    }
+
+    /// Writes the filters' and the encoder's state (flat state, see `state.rs`).
+    pub(crate) fn save(&self, w: &mut Writer<'_>) {
+        for c in [&self.amp_foh, &self.diff_foh] {
+            w.f64(c.h);
+            w.f64(c.decay);
+            w.f64(c.one_minus_over_r);
+        }
+        w.f64(self.amp_v);
+        w.f64(self.diff_lp_v);
+        w.f64(self.last_torque);
+        w.u64(self.unwrapped_count as u64);
+        w.u64(self.last_raw);
+        self.rng.save(w);
+    }
+
+    /// Reads what [`Sensors::save`] wrote.
+    pub(crate) fn load(&mut self, r: &mut Reader<'_>) -> Result<(), StateError> {
+        for c in [&mut self.amp_foh, &mut self.diff_foh] {
+            c.h = r.f64("sensor filter step")?;
+            c.decay = r.f64("sensor filter decay")?;
+            c.one_minus_over_r = r.f64("sensor filter gain")?;
+        }
+        self.amp_v = r.f64("torque amplifier output")?;
+        self.diff_lp_v = r.f64("torque differentiator state")?;
+        self.last_torque = r.f64("sensor last torque")?;
+        self.unwrapped_count = r.u64("encoder software count")? as i64;
+        self.last_raw = r.u64("encoder raw count")?;
+        self.rng.load(r)
     }
 
     /// Samples both channels and the encoder. `true_*` are used directly when the sensor models

@@ -97,6 +97,16 @@ impl ActuatorParams {
         Ok(params)
     }
 
+    /// Parses and validates an actuator description from TOML text (the format of
+    /// [`ActuatorParams::to_toml_string`]). A range error is [`SeaError::Param`], naming the field.
+    pub fn from_toml_str(text: &str) -> Result<Self, SeaError> {
+        let params: Self = toml::from_str(text).map_err(|e| SeaError::ParseText {
+            message: e.to_string(),
+        })?;
+        params.validate()?;
+        Ok(params)
+    }
+
     /// Serialises to TOML (the format `from_toml_file` reads).
     pub fn to_toml_string(&self) -> String {
         // Serialising plain numbers, strings and bools cannot fail.
@@ -123,6 +133,18 @@ impl ActuatorParams {
         self.gearbox.backdrive_efficiency = 1.0;
         self.spring.damping_nm_s_per_rad = 0.0;
         self.spring.hysteresis_nm = 0.0;
+        self
+    }
+
+    /// The same actuator as a passive mechanism: controller and sensor models off, on an ideal
+    /// current drive, so the winding carries no current and the joint is the motor-side inertia
+    /// on its spring and backlash band (with whatever losses remain). With
+    /// [`ActuatorParams::without_losses`] it conserves energy exactly: the case energy tests of
+    /// a coupling use.
+    pub fn passive(mut self) -> Self {
+        self.sensors.enabled = false;
+        self.controller.enabled = false;
+        self.motor.drive = DriveMode::IdealCurrent;
         self
     }
 }

@@ -46,54 +46,22 @@
 //!   start of the last sub-step; the multibody's generalised velocities are current. The drive
 //!   reads the multibody.
 //!
-//! # Coupling: why the velocity is predicted and the angle shifted
+//! # Coupling
 //!
 //! rapier integrates multibodies with `N` sub-steps of symplectic Euler (`N` =
 //! `IntegrationParameters::num_solver_iterations`, 4 by default) and holds a user torque over
-//! all of them. [`SeaJoint::step`] returns the mean torque over `dt` for a load moving linearly
-//! from the angle and at the velocity it is given. Coupled naively (the DOF's angle and velocity
-//! at the start of the step, [`Coupling::Explicit`]) the pair loses energy: a constant torque
-//! moves the load `τ·dt²/(2NJ)` farther than the kinetic energy it adds accounts for, and the
-//! velocity the joint sees lags the one the load will have. Measured (`rapier_energy`, 0.05
-//! kg·m² link, thesis spring, `dt` = 1 ms, losses off): 19 % of the energy gone after 2 s, 65 %
-//! after 10 s (98 % with one sub-step); with a spring 200× stiffer, all of it. Two changes make
-//! the coupling energy-consistent ([`Coupling::Implicit`], the default):
-//!
-//! 1. **The angle the joint sees is `q̂ = q − h·q̇/2`** (`h = dt/N`). In that coordinate every
-//!    rapier sub-step is trapezoidal, `q̂' − q̂ = h·(q̇ + q̇')/2`, whatever the forces, so the
-//!    kinetic energy a torque adds is exactly its work `τ·Δq̂`. The joint's own load angle is
-//!    `q̂` (it differs from rapier's by `h·q̇/2`, 0.125 mrad at 1 rad/s and the default
-//!    settings), so its stored energy and the link's kinetic energy add up to the total that is
-//!    conserved.
-//! 2. **The velocity the joint sees is the mean `q̂`-velocity over the coming step,
-//!    `v̄ = q̇ + Δq̇/2`, solved implicitly.** `Δq̇` is what the joint's own torque and everything
-//!    else will do to the DOF over the step. The drive assembles the multibody's mass matrix
-//!    from the body jacobians (`W` = the block of `M⁻¹` on the attached DOFs), takes the
-//!    velocity change due to everything else (gravity, contacts, rapier's own damping, other
-//!    drives' cross-coupling) from the previous step, and predicts the joint's mean torque
-//!    `τ̄(v)` with a model of its motor side (`model.rs`: the joint's own closed-form motor-side
-//!    mechanics — inertia, two-sided spring, backlash band, damping, friction — under the gear
-//!    torque of the present winding current, over the whole step). Newton's method on
-//!    `v̄ = q̇ + b/2 + dt/2·W·τ̄(v̄)` for all attached DOFs of a multibody at once then gives the
-//!    path; the joint steps along it, and its torque is applied unchanged, so the impulse the
-//!    link gets is exactly the joint's. While the spring stays engaged `τ̄` is affine in `v̄` with
-//!    a slope set by the parameters and `dt` alone, so the slope kept from the last step makes
-//!    one Newton update exact: two model evaluations per joint and step, where a finite
-//!    difference would cost a third (band crossings and stiction take a few more, with secant
-//!    slopes).
-//!
-//! This is the trapezoidal rule for the coupled pair, which conserves the energy of a lossless
-//! linear system at any stiffness. Where the model misses something (the winding current's
-//! change and a controller tick inside the step, the joint's sub-steps of its dissipation) the
-//! link does not land
-//! exactly where the joint assumed; the joint books the difference as work on the load when it
-//! sees the real angle at the next step, so the error is second order and does not build up.
-//! Measured over 10 s (`rapier_energy`): drift ≤ 5.1e-6 with the thesis spring and ≤ 4.0e-5 with
-//! the 200× stiffer one (ω·dt ≈ 0.7), backlash included. The alternatives do worse: more
-//! sub-steps only shrink the naive loss as `1/N`, and rapier's implicit joint spring
-//! (`MultibodyJoint::set_spring`) and soft joint motors are backward Euler, which removes a
-//! fraction `ω²h²` of the energy per sub-step — 1.1 % for 9 kN·m/rad on 0.05 kg·m² at
-//! `h` = 0.25 ms.
+//! all of them: the case [`crate::coupling`] is written for. Each step the drive assembles the
+//! multibody's mass matrix from the body jacobians (`W` = the block of `M⁻¹` on the attached
+//! DOFs), learns the velocity change due to everything else (gravity, contacts, rapier's own
+//! damping, other drives' cross-coupling) from the previous step ([`OtherForces`]), and hands
+//! the attached DOFs of each multibody to one [`Coupler`] step ([`Coupling::Implicit`], the
+//! default). Measured over 10 s (`rapier_energy`, 0.05 kg·m² link, `dt` = 1 ms, losses off):
+//! drift ≤ 5.1e-6 with the thesis spring and ≤ 4.0e-5 with a spring 200× stiffer (ω·dt ≈ 0.7),
+//! backlash included; the naive coupling ([`Coupling::Explicit`]) loses 19 % in 2 s and 65 % in
+//! 10 s (98 % with one sub-step). The alternatives do worse: more sub-steps only shrink the
+//! naive loss as `1/N`, and rapier's implicit joint spring (`MultibodyJoint::set_spring`) and
+//! soft joint motors are backward Euler, which removes a fraction `ω²h²` of the energy per
+//! sub-step — 1.1 % for 9 kN·m/rad on 0.05 kg·m² at `h` = 0.25 ms.
 //!
 //! The sub-step count `N` is read from the `IntegrationParameters` given to `apply`, plus the
 //! largest `additional_solver_iterations` among the multibody's links. If other bodies in the
@@ -104,14 +72,16 @@
 //! ([`SeaDrive::prediction_fallbacks`]). Call `RigidBody::recompute_mass_properties_from_colliders`
 //! after building to avoid it, as [`SingleLinkRig`] does.
 
-mod model;
 mod rig;
 
+pub use crate::coupling::Coupling;
 pub use rig::SingleLinkRig;
 
-use crate::joint::mechanics::Mechanics;
+use crate::coupling::{
+    cholesky, cholesky_solve, Coupler, CouplingError, DofInput, DofOutput, JointSlots, OtherForces,
+    StepSpec,
+};
 use crate::{SeaJoint, StepError};
-use model::{cholesky, cholesky_solve, solve_dense, Probe};
 use rapier3d::dynamics::{
     IntegrationParameters, JointAxis, JointMotor, Multibody, MultibodyJointHandle,
     MultibodyJointSet, RigidBodyHandle, RigidBodySet,
@@ -120,24 +90,6 @@ use rapier3d::math::{Real, Vector};
 
 /// Marks a kinematic DOF in the reduced index map.
 const NONE: usize = usize::MAX;
-/// Most Newton iterations of the velocity prediction. While the springs stay engaged and no
-/// friction event falls in the step the model is affine in the velocity with a slope that only
-/// depends on the parameters and `dt`, so the slope kept from the last step makes one iteration
-/// exact; band crossings and stiction take two or three, with secant slopes.
-const NEWTON_ITERATIONS: usize = 6;
-/// Relative finite-difference step of the prediction's torque sensitivity.
-const FD_STEP: f64 = 1e-6;
-/// The prediction has converged when every residual of the mean-velocity equation is below this
-/// times `1 + |v̄|` (rad/s): a thousand times the round-off of the residual itself.
-const RESIDUAL_TOL: f64 = 1e-12;
-/// A prediction that ends its iterations with a relative residual above this counts as
-/// unconverged ([`SeaDrive::prediction_unconverged`]). Between [`RESIDUAL_TOL`] and this is
-/// round-off: iterations that stall at 2e-12 to 5e-12 were seen in the arm's collisions.
-const UNCONVERGED_TOL: f64 = 1e-9;
-/// A Newton update smaller than this times `1 + |v̄|` is too short for a secant slope (its
-/// torque difference would be mostly round-off); the previous slope is kept.
-const SECANT_MIN_STEP: f64 = 1e-7;
-
 /// What can go wrong attaching or driving a joint. Every variant names the joint.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RapierAdapterError {
@@ -224,6 +176,15 @@ pub enum RapierAdapterError {
         #[source]
         source: StepError,
     },
+    /// The coupled step refused its input (a non-finite inverse mass).
+    #[error("joint `{name}`: {source}")]
+    Coupling {
+        /// The first attachment of the multibody.
+        name: String,
+        /// Why.
+        #[source]
+        source: CouplingError,
+    },
     /// `IntegrationParameters::dt` is not finite and positive.
     #[error("step length dt = {dt} s must be finite and > 0")]
     BadStep {
@@ -287,30 +248,6 @@ impl Default for AttachOptions {
     }
 }
 
-/// How [`SeaDrive::apply`] couples the joints to rapier.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Coupling {
-    /// The shifted angle and the implicit velocity prediction of the module docs (default).
-    #[default]
-    Implicit,
-    /// The joint sees the DOF's angle and velocity at the start of the step, as is. Kept to
-    /// measure what the implicit coupling fixes; it loses energy (see the module docs).
-    Explicit,
-}
-
-/// What the drive remembers of the previous step of one attachment.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct LastStep {
-    /// Joint velocity read at the start of that step, rad/s.
-    velocity: f64,
-    /// Its length, s.
-    dt: f64,
-    /// Velocity change the drives' own torques were predicted to cause, rad/s.
-    own_dv: f64,
-    /// The prediction's last slope `−∂τ̄/∂v̄`, N·m·s/rad (valid for steps of this `dt`).
-    slope: f64,
-}
-
 /// One SEA driving one angular DOF of a multibody joint.
 #[derive(Debug, Clone)]
 pub struct Attachment {
@@ -318,11 +255,8 @@ pub struct Attachment {
     handle: MultibodyJointHandle,
     axis: JointAxis,
     joint: SeaJoint,
-    /// A copy of the joint's mechanics for the prediction (see [`Probe::mean_torque`]).
-    mech: Mechanics,
-    /// Set when the joint was handed out mutably: `mech` is copied again at the next step.
-    mech_stale: bool,
-    last: Option<LastStep>,
+    /// The other forces' velocity change, learnt from the last step.
+    other_forces: OtherForces,
     /// The torque this attachment put on (child, parent) at the last `apply`, to take back.
     applied: Option<(RigidBodyHandle, RigidBodyHandle, Vector)>,
     torque_nm: f64,
@@ -355,8 +289,6 @@ impl Attachment {
 
     /// The SEA, to command or reset it.
     pub fn joint_mut(&mut self) -> &mut SeaJoint {
-        // The joint may be replaced by one with other parameters: copy its mechanics afresh.
-        self.mech_stale = true;
         &mut self.joint
     }
 
@@ -393,19 +325,6 @@ impl Attachment {
 struct Work {
     attachment: usize,
     reduced: usize,
-    angle: f64,
-    velocity: f64,
-    shifted_angle: f64,
-    probe: Probe,
-    mean_velocity: f64,
-    predicted_torque: f64,
-    /// `−∂τ̄/∂v̄`, N·m·s/rad; NaN until known this step.
-    sensitivity: f64,
-    /// The Newton iterate with the smallest residual so far, and its torque.
-    best_velocity: f64,
-    best_torque: f64,
-    other_dv: f64,
-    torque: f64,
     child: RigidBodyHandle,
     parent: RigidBodyHandle,
     axis_world: Vector,
@@ -417,12 +336,29 @@ struct Scratch {
     done: Vec<bool>,
     group: Vec<usize>,
     work: Vec<Work>,
+    dofs: Vec<DofInput>,
+    out: Vec<DofOutput>,
     reduced: Vec<usize>,
     mass: Vec<f64>,
     column: Vec<f64>,
     w: Vec<f64>,
-    system: Vec<f64>,
-    rhs: Vec<f64>,
+    coupler: Coupler,
+}
+
+/// The joints of one multibody's attachments, in the order of its `Work` rows, as the
+/// coupled step sees them.
+struct GroupSlots<'a> {
+    attachments: &'a mut [Attachment],
+    work: &'a [Work],
+}
+
+impl JointSlots for GroupSlots<'_> {
+    fn count(&self) -> usize {
+        self.work.len()
+    }
+    fn slot(&mut self, i: usize) -> &mut SeaJoint {
+        &mut self.attachments[self.work[i].attachment].joint
+    }
 }
 
 /// A set of SEA joints driving DOFs of rapier multibody joints. See the [module](self) docs.
@@ -649,10 +585,8 @@ impl SeaDrive {
             name,
             handle,
             axis,
-            mech: joint.mechanics().clone(),
-            mech_stale: false,
             joint,
-            last: None,
+            other_forces: OtherForces::new(),
             applied: None,
             torque_nm: 0.0,
             load_angle_rad: angle,
@@ -665,6 +599,8 @@ impl SeaDrive {
         s.done.reserve(n);
         s.group.reserve(n);
         s.work.reserve(n);
+        s.dofs.reserve(n);
+        s.out.reserve(n);
         Ok(id)
     }
 
@@ -673,7 +609,8 @@ impl SeaDrive {
     /// take for a force acting over the next step.
     pub fn forget_history(&mut self) {
         for a in &mut self.attachments {
-            a.last = None;
+            a.other_forces.forget();
+            a.joint.forget_coupling_history();
         }
     }
 
@@ -868,7 +805,6 @@ fn drive_multibody(
             .unwrap_or(0);
         num_solver_iterations.max(1) + extra
     });
-    let h = dt / substeps as f64;
 
     // Reduced (non-kinematic) DOF numbering, as rapier's solver sees it.
     let ndofs = mb.ndofs();
@@ -954,14 +890,10 @@ fn drive_multibody(
         counters.fallbacks += 1;
     }
 
-    // The attached DOFs: state, shifted angle, joint model, velocity change from other forces.
+    // The attached DOFs: state, and the velocity change from other forces.
     scratch.work.clear();
+    scratch.dofs.clear();
     for &ai in &scratch.group {
-        if attachments[ai].mech_stale {
-            let att = &mut attachments[ai];
-            att.mech = att.joint.mechanics().clone();
-            att.mech_stale = false;
-        }
         let att = &attachments[ai];
         let unknown = || RapierAdapterError::UnknownHandle {
             name: att.name.clone(),
@@ -1008,30 +940,14 @@ fn drive_multibody(
         let rotation = parent.local_to_world().rotation * link.joint().data.local_frame1.rotation;
         let angle = f64::from(link.joint().coords()[axis_index]);
         let velocity = f64::from(mb.joint_velocity(link)[local]);
-        let shifted_angle = match coupling {
-            Coupling::Implicit => angle - 0.5 * h * velocity,
-            Coupling::Explicit => angle,
-        };
-        let other_dv = att
-            .last
-            .map_or(0.0, |l| (velocity - l.velocity - l.own_dv) * (dt / l.dt));
+        scratch.dofs.push(DofInput {
+            angle_rad: angle,
+            velocity_rad_s: velocity,
+            other_dv_rad_s: att.other_forces.estimate(velocity, dt),
+        });
         scratch.work.push(Work {
             attachment: ai,
             reduced,
-            angle,
-            velocity,
-            shifted_angle,
-            probe: Probe::new(&att.joint),
-            mean_velocity: velocity,
-            predicted_torque: 0.0,
-            best_velocity: velocity,
-            best_torque: 0.0,
-            sensitivity: att
-                .last
-                .filter(|l| l.dt == dt)
-                .map_or(f64::NAN, |l| l.slope),
-            other_dv: if other_dv.is_finite() { other_dv } else { 0.0 },
-            torque: 0.0,
             child,
             parent: parent.rigid_body_handle(),
             axis_world: rotation * unit_axis(axis_index - 3),
@@ -1055,133 +971,56 @@ fn drive_multibody(
         }
     }
 
-    // Newton on g(v̄) = v̄ − v − b/2 − dt/2·W·τ̄(v̄) = 0, with τ̄ from the probes and its
-    // Jacobian I + dt/2·W·D, D = diag(−∂τ̄/∂v̄). D starts from last step's slope (a finite
-    // difference on the first step) and is updated by secants, so a step in which the model
-    // stays affine costs two probe evaluations per joint: one to start, one to confirm.
-    let predict = coupling == Coupling::Implicit && mass_ok;
-    if predict {
-        for wk in scratch.work.iter_mut() {
-            wk.mean_velocity = wk.velocity + 0.5 * wk.other_dv;
-            let mech = &attachments[wk.attachment].mech;
-            wk.predicted_torque =
-                wk.probe
-                    .mean_torque(mech, wk.shifted_angle, wk.mean_velocity, dt);
-        }
-        scratch.rhs.resize(na, 0.0);
-        // The largest relative residual seen so far; its iterate is kept in `best_*`.
-        let mut best = f64::INFINITY;
-        let mut converged = false;
-        for iteration in 0..=NEWTON_ITERATIONS {
-            let mut norm: f64 = 0.0;
-            for a in 0..na {
-                let w_tau: f64 = (0..na)
-                    .map(|c| scratch.w[a * na + c] * scratch.work[c].predicted_torque)
-                    .sum();
-                let wk = &scratch.work[a];
-                let residual =
-                    wk.mean_velocity - wk.velocity - 0.5 * wk.other_dv - 0.5 * dt * w_tau;
-                norm = norm.max(residual.abs() / (1.0 + wk.mean_velocity.abs()));
-                scratch.rhs[a] = -residual;
+    // The coupled step (sea_joint::coupling): the prediction, then the joints along it.
+    scratch.out.clear();
+    scratch.out.resize(na, DofOutput::default());
+    scratch.coupler.set_coupling(coupling);
+    let spec = StepSpec { dt_s: dt, substeps };
+    let mut slots = GroupSlots {
+        attachments,
+        work: &scratch.work,
+    };
+    let report = scratch
+        .coupler
+        .step(
+            spec,
+            &mut slots,
+            &scratch.dofs,
+            mass_ok.then_some(&scratch.w[..]),
+            &mut scratch.out,
+        )
+        .map_err(|e| {
+            let name = |dof: usize| attachments[scratch.work[dof].attachment].name.clone();
+            match e {
+                CouplingError::Step { dof, source } => RapierAdapterError::Step {
+                    name: name(dof),
+                    source,
+                },
+                other => RapierAdapterError::Coupling {
+                    name: name(0),
+                    source: other,
+                },
             }
-            if norm < best {
-                best = norm;
-                for wk in scratch.work.iter_mut() {
-                    wk.best_velocity = wk.mean_velocity;
-                    wk.best_torque = wk.predicted_torque;
-                }
-            }
-            converged = norm <= RESIDUAL_TOL;
-            if converged || iteration == NEWTON_ITERATIONS {
-                break;
-            }
-
-            for wk in scratch.work.iter_mut() {
-                if !wk.sensitivity.is_finite() {
-                    let mech = &attachments[wk.attachment].mech;
-                    let v = wk.mean_velocity;
-                    let step = FD_STEP * (1.0 + v.abs());
-                    let tau_up = wk.probe.mean_torque(mech, wk.shifted_angle, v + step, dt);
-                    wk.sensitivity = -(tau_up - wk.predicted_torque) / step;
-                }
-            }
-            scratch.system.clear();
-            scratch.system.resize(na * na, 0.0);
-            for a in 0..na {
-                for (c, wc) in scratch.work.iter().enumerate() {
-                    let identity = if a == c { 1.0 } else { 0.0 };
-                    scratch.system[a * na + c] =
-                        identity + 0.5 * dt * scratch.w[a * na + c] * wc.sensitivity;
-                }
-            }
-            if !solve_dense(&mut scratch.system, na, &mut scratch.rhs)
-                || scratch.rhs.iter().any(|d| !d.is_finite())
-            {
-                break;
-            }
-            for (a, wk) in scratch.work.iter_mut().enumerate() {
-                let delta = scratch.rhs[a];
-                let mech = &attachments[wk.attachment].mech;
-                let v = wk.mean_velocity + delta;
-                let tau = wk.probe.mean_torque(mech, wk.shifted_angle, v, dt);
-                if delta.abs() > SECANT_MIN_STEP * (1.0 + v.abs()) {
-                    let secant = -(tau - wk.predicted_torque) / delta;
-                    if secant.is_finite() {
-                        wk.sensitivity = secant;
-                    }
-                }
-                wk.mean_velocity = v;
-                wk.predicted_torque = tau;
-            }
-        }
-        if !converged {
-            // Band crossings or stiction can defeat Newton; take the best iterate seen rather
-            // than the last.
-            if best > UNCONVERGED_TOL {
-                counters.unconverged += 1;
-            }
-            for wk in scratch.work.iter_mut() {
-                wk.mean_velocity = wk.best_velocity;
-                wk.predicted_torque = wk.best_torque;
-            }
-        }
+        })?;
+    if report.unconverged() {
+        counters.unconverged += 1;
     }
-
-    // Step the joints along the predicted paths.
-    for wk in scratch.work.iter_mut() {
+    for ((wk, dof), out) in scratch.work.iter().zip(&scratch.dofs).zip(&scratch.out) {
         let att = &mut attachments[wk.attachment];
-        let mean_velocity = wk.mean_velocity;
-        let torque = att
-            .joint
-            .step(dt, wk.shifted_angle, mean_velocity)
-            .map_err(|source| RapierAdapterError::Step {
-                name: att.name.clone(),
-                source,
-            })?;
-        wk.torque = torque;
-        att.torque_nm = torque;
-        att.load_angle_rad = wk.shifted_angle;
-        att.load_velocity_rad_s = mean_velocity;
-        att.rapier_angle_rad = wk.angle;
-        att.rapier_velocity_rad_s = wk.velocity;
-    }
-    for (a, wk) in scratch.work.iter().enumerate() {
-        let own_dv: f64 = (0..na)
-            .map(|c| dt * scratch.w[a * na + c] * scratch.work[c].torque)
-            .sum();
+        att.torque_nm = out.torque_nm;
+        att.load_angle_rad = out.load_angle_rad;
+        att.load_velocity_rad_s = out.load_velocity_rad_s;
+        att.rapier_angle_rad = dof.angle_rad;
+        att.rapier_velocity_rad_s = dof.velocity_rad_s;
         // Without a mass matrix the own share of the velocity change is unknown: forget the
         // step rather than count it as a force from elsewhere.
-        attachments[wk.attachment].last = mass_ok.then_some(LastStep {
-            velocity: wk.velocity,
-            dt,
-            own_dv,
-            slope: wk.sensitivity,
-        });
+        att.other_forces
+            .record(dof.velocity_rad_s, dt, mass_ok.then_some(out.own_dv_rad_s));
     }
 
     // Put the torques on the links, and remember them to take back next step.
-    for wk in &scratch.work {
-        let torque = wk.axis_world * (wk.torque as Real);
+    for (wk, out) in scratch.work.iter().zip(&scratch.out) {
+        let torque = wk.axis_world * (out.torque_nm as Real);
         if let Some(rb) = bodies.get_mut(wk.child) {
             rb.add_torque(torque, true);
         }

@@ -1,44 +1,10 @@
-//! A model of a [`SeaJoint`] over one step, and the small dense linear algebra the implicit
-//! prediction needs. Everything here is `f64` and allocation-free.
-
-use crate::joint::mechanics::{MechState, Mechanics};
-use crate::SeaJoint;
-
-/// A prediction of a [`SeaJoint`]'s motor side over one engine step, from its present state:
-/// the joint's own closed-form mechanics (motor inertia on the two-sided spring with its
-/// backlash band, spring damping and hysteresis, viscous and Coulomb friction, stiction) under
-/// the gear torque of the present winding current, with the mesh efficiency of the present
-/// power direction. What it leaves out is what the engine step cannot know in advance: the
-/// winding current's change within the step and the controller's ticks. It only predicts where
-/// the load will go: what the joint then really does is what the engine applies.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Probe {
-    state: MechState,
-    gear_torque: f64,
-}
-
-impl Probe {
-    /// The model of `joint` from its present state.
-    pub(crate) fn new(joint: &SeaJoint) -> Self {
-        Self {
-            state: joint.mech_state(),
-            gear_torque: joint.gear_torque_nm(),
-        }
-    }
-
-    /// Mean torque on the load over `dt` while it moves from `q0` at velocity `v`, N·m.
-    /// `mech` is the joint's mechanics (a copy kept per attachment, so that its cache of the
-    /// oscillator's rotation is keyed on the engine step rather than the joint's sub-step).
-    pub(crate) fn mean_torque(&self, mech: &Mechanics, q0: f64, v: f64, dt: f64) -> f64 {
-        let mut s = self.state;
-        mech.advance(&mut s, dt, self.gear_torque, q0, v)
-            .load_impulse
-            / dt
-    }
-}
+//! The small dense linear algebra of the coupled step (and of the rapier adapter's mass
+//! matrix): row-major `f64` slices, in place, allocation-free.
 
 /// In-place Cholesky factorisation of the symmetric `n × n` row-major matrix `m` (lower
 /// triangle). Returns `false` if it is not positive definite.
+// Used by the rapier adapter's mass matrix (and the tests).
+#[cfg_attr(not(feature = "rapier"), allow(dead_code))]
 pub(crate) fn cholesky(m: &mut [f64], n: usize) -> bool {
     for j in 0..n {
         let mut diag = m[j * n + j];
@@ -62,6 +28,7 @@ pub(crate) fn cholesky(m: &mut [f64], n: usize) -> bool {
 }
 
 /// Solves `L·Lᵀ·x = b` in place, with `l` from [`cholesky`].
+#[cfg_attr(not(feature = "rapier"), allow(dead_code))]
 pub(crate) fn cholesky_solve(l: &[f64], n: usize, b: &mut [f64]) {
     for i in 0..n {
         let mut s = b[i];
