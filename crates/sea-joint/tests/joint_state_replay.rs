@@ -218,3 +218,21 @@ fn an_all_zero_noise_generator_is_refused() {
     }
     assert!(zeroed.is_some(), "an all-zero generator was accepted");
 }
+
+#[test]
+fn a_reset_joint_replays_a_fresh_one() {
+    // Everything a reset clears must be what a new joint starts with: the drive's output, the
+    // mechanics' cached rotation, the desired current (the last two were kept before).
+    let mut used = SeaJoint::with_seed(williamson1995(), 3).expect("preset");
+    drive(&mut used, 0, 700);
+    let to = JointReset {
+        load_angle_rad: 0.1,
+        ..JointReset::default()
+    };
+    used.reset_to(&to, None).expect("finite");
+    used.set_command(Command::Off).expect("finite");
+    let mut fresh = SeaJoint::with_seed(williamson1995(), 3).expect("preset");
+    fresh.reset_to(&to, None).expect("finite");
+    assert_eq!(bits(&state(&used)), bits(&state(&fresh)));
+    assert_eq!(drive(&mut used, 0, 700), drive(&mut fresh, 0, 700));
+}

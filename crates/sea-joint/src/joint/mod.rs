@@ -53,6 +53,22 @@ pub enum StepError {
     BadCommand(Command),
 }
 
+/// The drive's output before the controller's first tick: no current, or no voltage.
+fn idle_drive(params: &ActuatorParams) -> DriveCommand {
+    let idle = DriveCommand {
+        output: DriveOutput::Current(0.0),
+        voltage_saturated: false,
+        duty: 0.0,
+    };
+    match params.motor.drive {
+        DriveMode::IdealCurrent => idle,
+        DriveMode::VoltageFeedforward { .. } => DriveCommand {
+            output: DriveOutput::Voltage(0.0),
+            ..idle
+        },
+    }
+}
+
 /// The state [`SeaJoint::reset_to`] puts a joint in.
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct JointReset {
@@ -121,18 +137,7 @@ impl SeaJoint {
         let winding = Winding::new(&params.motor);
         let sensors = Sensors::new(&params.sensors, seed, params.gearbox.ratio, 0.0, 0.0);
         let controller = Controller::new(&params, 0.0);
-        let idle = DriveCommand {
-            output: DriveOutput::Current(0.0),
-            voltage_saturated: false,
-            duty: 0.0,
-        };
-        let idle = match params.motor.drive {
-            DriveMode::IdealCurrent => idle,
-            DriveMode::VoltageFeedforward { .. } => DriveCommand {
-                output: DriveOutput::Voltage(0.0),
-                ..idle
-            },
-        };
+        let idle = idle_drive(&params);
         Ok(Self {
             seed,
             fingerprint: state::fingerprint(&params),
@@ -189,6 +194,8 @@ impl SeaJoint {
     }
 
     /// [`SeaJoint::reset`] from a named state; `seed`, if given, becomes the joint's noise seed.
+    /// The joint then continues exactly as a new one reset to the same state would, coupled
+    /// steps included (the coupling's learnt slope is forgotten too).
     pub fn reset_to(&mut self, to: &JointReset, seed: Option<u64>) -> Result<(), StepError> {
         let vals = [
             to.load_angle_rad,
@@ -217,6 +224,11 @@ impl SeaJoint {
         self.sensors = Sensors::new(&self.params.sensors, self.seed, self.ratio, torque, theta);
         self.controller = Controller::new(&self.params, theta);
         self.winding = Winding::new(&self.params.motor);
+        // What a new joint starts with, so a reset joint replays a fresh one bit for bit.
+        self.mech = Mechanics::new(&self.params);
+        self.coupling = CouplingMemory::new(self.mech.clone());
+        self.drive = idle_drive(&self.params);
+        self.desired_current = 0.0;
         self.time_s = 0.0;
         self.next_tick = 0;
         self.pending = None;
