@@ -150,8 +150,8 @@ fn bad_states_are_refused_and_leave_the_joint_alone() {
     assert!(matches!(
         refused(&mut j, &good[1..]),
         StateError::Length {
-            got: 149,
-            expected: 150
+            got: 140,
+            expected: 141
         }
     ));
     let mut s = good.clone();
@@ -198,6 +198,17 @@ fn bad_states_are_refused_and_leave_the_joint_alone() {
         .expect("the clock is checked");
     s[time_index] = 1e9;
     assert!(far.read_state(&s).is_err());
+    // A clock so late that a sub-step rounds to nothing, with a tick counter and velocity
+    // clock that agree with it: the step would not move. Refused by its range.
+    let mut late = state(&far);
+    late[time_index] = 5e12;
+    let ticks = (5e12 / far.params().controller.period_s()) as u64;
+    late[time_index + 1] = (ticks >> 32) as f64;
+    late[time_index + 2] = (ticks & 0xffff_ffff) as f64;
+    let e = far
+        .read_state(&late)
+        .expect_err("a clock at 5e12 s was accepted");
+    assert!(e.to_string().contains("[0, 1e9]"), "{e}");
 }
 
 #[test]

@@ -252,7 +252,7 @@ class SeaJoint:
         deflection_rad: float = 0.0,
         motor_velocity_rad_s: float = 0.0,
         seed: Optional[int] = None,
-    ) -> "SeaJoint":
+    ) -> None:
         """Load at the angle/velocity, motor side at angle + deflection with its velocity;
         sensors (re-seeded), controller, clock, ledger and events reset; command kept."""
     def reset_holding(self, load_angle_rad: float, torque_nm: float) -> None:

@@ -208,7 +208,7 @@ class SeaActuators:
         deflection_rad: Union[float, Sequence[float]] = 0.0,
         motor_velocity_rad_s: Optional[Union[float, Sequence[float]]] = None,
     ) -> None:
-        """Resets every SEA with its load at the hinge's angle and velocity in ``data``, the
+        """Resets every SEA with its load at the hinge's (shifted) angle and velocity in ``data``, the
         given deflections (rad) and motor velocities (rad/s; default: the hinge's velocity, the
         motor moving with the link)."""
         n = len(self._joints)
@@ -218,9 +218,12 @@ class SeaActuators:
         mv = qd if motor_velocity_rad_s is None else np.broadcast_to(
             np.asarray(motor_velocity_rad_s, dtype=float), (n,)
         )
+        # The coupled step shows each joint the shifted angle q - dt*qd/2 (Euler: one sub-step);
+        # starting it there keeps the first step from booking a jump of the spring's end.
+        dt = float(self.model.opt.timestep)
         for k, j in enumerate(self._joints):
             j.reset(
-                load_angle_rad=float(q[k]),
+                load_angle_rad=float(q[k] - 0.5 * dt * qd[k]),
                 load_velocity_rad_s=float(qd[k]),
                 deflection_rad=float(defl[k]),
                 motor_velocity_rad_s=float(mv[k]),
@@ -232,7 +235,13 @@ class SeaActuators:
     def step(self, data: Any) -> np.ndarray:
         """One coupled SEA step: call it once per physics step, right before
         ``mujoco.mj_step(model, data)``. Writes the torques into ``data.qfrc_applied`` and
-        returns them (N·m)."""
+        returns them (N·m).
+
+        It runs one ``mj_forward`` of its own (with the SEA torques removed) to learn what the
+        other forces do over the step, so a control callback (``mjcb_control``), plugins and
+        sensors are evaluated once more per step: keep such callbacks free of side effects, or
+        step their state yourself. With MuJoCo's implicit Euler damping on (any ``dof_damping``
+        > 0), ``W`` is the block of ``(M + dt·D)⁻¹``, as MuJoCo's own update uses."""
         mj, model = self._mj, self.model
         _check_integrator(mj, model)
         dt = float(model.opt.timestep)

@@ -5,7 +5,7 @@
 //! velocity at the start of the step and holds the torque over the step loses energy: a
 //! constant torque moves the load `τ·dt²/(2NJ)` farther than the kinetic energy it adds
 //! accounts for, and the velocity the joint sees lags the one the load will have. Measured in
-//! MuJoCo (a lossless joint with backlash on a free 0.05 kg·m² hinge, Euler at 1 ms): 36.5 % of
+//! MuJoCo (a lossless joint with backlash on a free 0.05 kg·m² hinge, Euler at 1 ms): 36.6 % of
 //! the energy lost in 10 s; in rapier (four sub-steps): 65 %. This module is the step that
 //! keeps it, for any engine that integrates its DOFs with `N` sub-steps of symplectic
 //! (semi-implicit) Euler — `v' = v + h·a`, `q' = q + h·v'`, `h = dt/N` — and holds the SEA
@@ -512,8 +512,10 @@ fn run<J: JointSlots + ?Sized>(
             own_dv_rad_s: own_dv,
         };
         // Without a mass matrix the slope is not learnt; forget the old one as well, as the
-        // step it belonged to is no longer the last.
-        joints.slot(a).coupling_memory_mut().slope = inverse_mass.map(|_| (dt, wk.sensitivity));
+        // step it belonged to is no longer the last. A slope not known (NaN) is none at all.
+        joints.slot(a).coupling_memory_mut().slope = inverse_mass
+            .filter(|_| wk.sensitivity.is_finite())
+            .map(|_| (dt, wk.sensitivity));
     }
     Ok(report)
 }

@@ -214,6 +214,11 @@ impl Controller {
         Ok(())
     }
 
+    /// When the encoder's next velocity sample falls, s.
+    pub(crate) fn next_velocity_sample_s(&self) -> f64 {
+        self.next_vel_time
+    }
+
     /// Whether the encoder's next velocity sample is within two of its periods (plus one
     /// controller period) of `time_s`: otherwise the catch-up loop of the next tick would run
     /// for as long as the gap.

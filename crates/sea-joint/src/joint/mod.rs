@@ -51,6 +51,14 @@ pub enum StepError {
     /// A command with a non-finite number.
     #[error("command has a non-finite value: {0:?}")]
     BadCommand(Command),
+    /// A reset value that is not finite.
+    #[error("reset value {field} = {value} must be finite")]
+    BadReset {
+        /// The value's name (a field of [`JointReset`], or `torque_nm`).
+        field: &'static str,
+        /// The value given.
+        value: f64,
+    },
 }
 
 /// The drive's output before the controller's first tick: no current, or no voltage.
@@ -197,17 +205,19 @@ impl SeaJoint {
     /// The joint then continues exactly as a new one reset to the same state would, coupled
     /// steps included (the coupling's learnt slope is forgotten too).
     pub fn reset_to(&mut self, to: &JointReset, seed: Option<u64>) -> Result<(), StepError> {
-        let vals = [
-            to.load_angle_rad,
-            to.load_velocity_rad_s,
-            to.deflection_rad,
-            to.motor_velocity_rad_s,
-        ];
-        if vals.iter().any(|v| !v.is_finite()) {
+        if !(to.load_angle_rad.is_finite() && to.load_velocity_rad_s.is_finite()) {
             return Err(StepError::BadLoadState {
                 angle_rad: to.load_angle_rad,
                 velocity_rad_s: to.load_velocity_rad_s,
             });
+        }
+        for (field, value) in [
+            ("deflection_rad", to.deflection_rad),
+            ("motor_velocity_rad_s", to.motor_velocity_rad_s),
+        ] {
+            if !value.is_finite() {
+                return Err(StepError::BadReset { field, value });
+            }
         }
         if let Some(seed) = seed {
             self.seed = seed;
@@ -246,9 +256,9 @@ impl SeaJoint {
     /// gravity. The winding current is zero until the controller's first tick.
     pub fn reset_holding(&mut self, load_angle_rad: f64, torque_nm: f64) -> Result<(), StepError> {
         if !torque_nm.is_finite() {
-            return Err(StepError::BadLoadState {
-                angle_rad: load_angle_rad,
-                velocity_rad_s: 0.0,
+            return Err(StepError::BadReset {
+                field: "torque_nm",
+                value: torque_nm,
             });
         }
         let p = &self.params;
@@ -272,6 +282,12 @@ impl SeaJoint {
     }
 
     /// Replaces the command; it takes effect at the next controller tick.
+    ///
+    /// It also has the next coupled step ([`crate::coupling`]) take a fresh copy of the joint's
+    /// mechanics for its prediction (as a reset does). That copy's cache decides only the last
+    /// bits of a coupled step, but a host that sets the same command every step gets other bits
+    /// than one that sets it once; set it when it changes. (The rapier adapter before the
+    /// coupling module behaved so, and every shipped result depends on it.)
     pub fn set_command(&mut self, command: Command) -> Result<(), StepError> {
         if !command.is_finite() {
             return Err(StepError::BadCommand(command));

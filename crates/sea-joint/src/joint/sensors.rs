@@ -146,11 +146,10 @@ impl Sensors {
 
     /// Writes the filters' and the encoder's state (flat state, see `state.rs`).
     pub(crate) fn save(&self, w: &mut Writer<'_>) {
-        for c in [&self.amp_foh, &self.diff_foh] {
-            w.f64(c.h);
-            w.f64(c.decay);
-            w.f64(c.one_minus_over_r);
-        }
+        // The two filters' coefficients always share one sub-step length and are rebuilt from
+        // it on load (the same arithmetic gives the same bits), so no coefficient is taken on
+        // trust from outside.
+        w.f64(self.amp_foh.h);
         w.f64(self.amp_v);
         w.f64(self.diff_lp_v);
         w.f64(self.last_torque);
@@ -161,11 +160,18 @@ impl Sensors {
 
     /// Reads what [`Sensors::save`] wrote.
     pub(crate) fn load(&mut self, r: &mut Reader<'_>) -> Result<(), StateError> {
-        for c in [&mut self.amp_foh, &mut self.diff_foh] {
-            c.h = r.f64("sensor filter step")?;
-            c.decay = r.f64("sensor filter decay")?;
-            c.one_minus_over_r = r.f64("sensor filter gain")?;
+        let at = r.position();
+        let h = r.f64("sensor filter step")?;
+        if h <= 0.0 {
+            return Err(StateError::Value {
+                index: at,
+                field: "sensor filter step",
+                value: h,
+                rule: "must be > 0",
+            });
         }
+        self.amp_foh = FohCoefficients::new(h, self.tau_amp);
+        self.diff_foh = FohCoefficients::new(h, 1.0 / self.omega_d);
         self.amp_v = r.f64("torque amplifier output")?;
         self.diff_lp_v = r.f64("torque differentiator state")?;
         self.last_torque = r.f64("sensor last torque")?;

@@ -17,6 +17,9 @@ use crate::params::ActuatorParams;
 const MAGIC: f64 = 5_340_001.0;
 /// Layout version; bumped whenever the layout changes.
 const VERSION: f64 = 1.0;
+/// The latest clock a state may hold, s (31 years): far from where `f64` time stops resolving
+/// the joint's sub-steps (at 1e9 s one float step is 1.2e-7 s).
+const MAX_TIME_S: f64 = 1e9;
 
 /// Why a flat state was refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -62,10 +65,14 @@ pub enum StateError {
     },
 }
 
-/// Digest of the parameters (FNV-1a over their TOML form).
+/// Digest of the parameters (FNV-1a over their TOML form), without the noise seed: the seed is
+/// each joint's own and travels in the state. (It also could not be written as TOML above
+/// `i64::MAX`, which would leave an empty string to digest.)
 pub(crate) fn fingerprint(params: &ActuatorParams) -> u64 {
+    let mut p = params.clone();
+    p.sensors.seed = 0;
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in params.to_toml_string().bytes() {
+    for b in p.to_toml_string().bytes() {
         h ^= u64::from(b);
         h = h.wrapping_mul(0x0000_0100_0000_01b3);
     }
@@ -133,11 +140,6 @@ impl Reader<'_> {
         }
     }
 
-    /// Any value, NaN included (a slope not yet known).
-    pub(crate) fn f64_any(&mut self) -> f64 {
-        self.next().1
-    }
-
     fn half(&mut self, field: &'static str) -> Result<u64, StateError> {
         let (i, x) = self.next();
         if (0.0..4_294_967_296.0).contains(&x) && x.fract() == 0.0 {
@@ -191,7 +193,7 @@ impl Reader<'_> {
 
 impl SeaJoint {
     /// Length of the flat state ([`SeaJoint::write_state`]), the same for every joint.
-    pub const STATE_LEN: usize = 150;
+    pub const STATE_LEN: usize = 141;
 
     /// [`SeaJoint::STATE_LEN`].
     pub fn state_len(&self) -> usize {
@@ -320,7 +322,7 @@ impl SeaJoint {
         w.u64(s.unresolved_events);
         save_rotation(w, self.coupling.mech.rotation_cache);
         w.bool(self.coupling.slope.is_some());
-        let (slope_dt, slope) = self.coupling.slope.unwrap_or((0.0, f64::NAN));
+        let (slope_dt, slope) = self.coupling.slope.unwrap_or((0.0, 0.0));
         w.f64(slope_dt);
         w.f64(slope);
         w.bool(self.coupling_stale);
@@ -332,10 +334,11 @@ impl SeaJoint {
         self.state.theta = r.f64("motor angle")?;
         self.state.omega = r.f64("motor velocity")?;
         self.state.stuck = r.bool("stiction holds")?;
-        self.mech.rotation_cache = load_rotation(r)?;
+        self.mech.rotation_cache = load_rotation(r, "joint rotation cache")?;
         self.winding.current_a = r.f64("winding current")?;
         self.sensors.load(r)?;
-        let vel_at = r.position();
+        // The controller's next velocity sample is its second value.
+        let vel_at = r.position() + 1;
         self.controller.load(r)?;
         self.command = load_command(r)?;
         let time_at = r.position();
@@ -389,22 +392,23 @@ impl SeaJoint {
             *x = r.f64(name)?;
         }
         s.unresolved_events = r.u64("stats.unresolved_events")?;
-        self.coupling.mech.rotation_cache = load_rotation(r)?;
+        self.coupling.mech.rotation_cache = load_rotation(r, "coupling rotation cache")?;
         let has_slope = r.bool("coupling slope known")?;
         let slope_dt = r.f64("coupling slope step")?;
-        let slope = r.f64_any();
+        let slope = r.f64("coupling slope")?;
         self.coupling.slope = has_slope.then_some((slope_dt, slope));
         self.coupling_stale = r.bool("coupling model stale")?;
 
         // The step's catch-up loops run every tick between the clock and the time: a tick
-        // counter far behind the clock would run them for ever.
+        // counter far behind the clock would run them for ever. And past MAX_TIME_S a sub-step
+        // may round to nothing (at 5e12 s one float step is 1e-3 s), so the loop would not move.
         let behind = self.time_s - self.next_tick as f64 * self.period;
-        if !(self.time_s >= 0.0 && behind.abs() <= 2.0 * self.period) {
+        if !((0.0..=MAX_TIME_S).contains(&self.time_s) && behind.abs() <= 2.0 * self.period) {
             return Err(StateError::Value {
                 index: time_at,
                 field: "time",
                 value: self.time_s,
-                rule: "must be >= 0 and within two controller periods of the next tick's time",
+                rule: "must be in [0, 1e9] s and within two controller periods of the next tick's time",
             });
         }
         if !self
@@ -413,28 +417,30 @@ impl SeaJoint {
         {
             return Err(StateError::Value {
                 index: vel_at,
-                field: "controller velocity clock",
-                value: self.time_s,
-                rule: "the encoder's next velocity sample must be within two of its periods of the joint's time",
+                field: "controller next velocity sample",
+                value: self.controller.next_velocity_sample_s(),
+                rule: "must be within two encoder velocity periods of the joint's time",
             });
         }
         Ok(())
     }
 }
 
+/// A rotation cache `(w, dt, sin(w·dt), cos(w·dt))` is saved as `(w, dt)` and its pair rebuilt
+/// on load: the same call gives the same bits, and no pair is taken on trust from outside.
 fn save_rotation(w: &mut Writer<'_>, c: (f64, f64, f64, f64)) {
-    for x in [c.0, c.1, c.2, c.3] {
-        w.f64(x);
-    }
+    w.f64(c.0);
+    w.f64(c.1);
 }
 
-fn load_rotation(r: &mut Reader<'_>) -> Result<(f64, f64, f64, f64), StateError> {
-    Ok((
-        r.f64("rotation cache")?,
-        r.f64("rotation cache")?,
-        r.f64("rotation cache")?,
-        r.f64("rotation cache")?,
-    ))
+fn load_rotation(
+    r: &mut Reader<'_>,
+    field: &'static str,
+) -> Result<(f64, f64, f64, f64), StateError> {
+    let w = r.f64(field)?;
+    let dt = r.f64(field)?;
+    let (sn, cs) = (w * dt).sin_cos();
+    Ok((w, dt, sn, cs))
 }
 
 fn save_command(w: &mut Writer<'_>, c: &Command) {

@@ -971,6 +971,13 @@ fn drive_multibody(
         }
     }
 
+    // A nearly singular mass matrix can factor and still overflow its inverse: no prediction.
+    let w_finite = scratch.w.iter().all(|x| x.is_finite());
+    if mass_ok && !w_finite {
+        counters.fallbacks += 1;
+    }
+    let mass_ok = mass_ok && w_finite;
+
     // The coupled step (sea_joint::coupling): the prediction, then the joints along it.
     scratch.out.clear();
     scratch.out.resize(na, DofOutput::default());
