@@ -103,6 +103,14 @@ typedef uint32_t SeaCommandKind;
 #endif // __cplusplus
 
 /**
+ * An n-joint coupled stepper (opaque) for `sea_coupler_step`: the coupled solver and every
+ * buffer of one call, grown to the largest `n` given and never shrunk. It holds no joint
+ * between calls: any joints may be stepped through it, a different set on each call. Made by
+ * `sea_coupler_new`, released by `sea_coupler_free`.
+ */
+typedef struct SeaCoupler SeaCoupler;
+
+/**
  * One series elastic actuator joint with its embedded controller (opaque). Made by
  * `sea_joint_new`, `sea_joint_new_with_seed` or `sea_joint_clone`; released by
  * `sea_joint_free`. May move between threads; must not be used by two at once.
@@ -511,6 +519,10 @@ SeaStatus sea_joint_step_coupled(SeaJoint *joint,
  * SEAs causes over the step. Returns `SEA_ERR_INVALID_ARGUMENT` for `n` = 0, a repeated joint
  * handle, bad numbers; `SEA_ERR_NULL` for a NULL array or joint.
  *
+ * This one-shot form builds a temporary `SeaCoupler` and so allocates on every call; a host
+ * stepping every frame should make one with `sea_coupler_new` and call `sea_coupler_step`,
+ * which gives the same results bit for bit without allocating.
+ *
  * # Safety
  * `joints` must be NULL or point to `n` handles, each NULL or a live `SeaJoint` not used by
  * another thread during the call; `q`, `qd`, `other_dv` and `torque_out` must be NULL or hold
@@ -529,12 +541,88 @@ SeaStatus sea_coupled_step(SeaJoint *const *joints,
 /**
  * As `sea_coupled_step`, writing the whole exchange of each degree of freedom into
  * `out[0..n]`, and how the coupled solve went into `*report` when `report` is not NULL.
+ * Allocates on every call, like `sea_coupled_step`; `sea_coupler_step_detailed` is the
+ * per-step form.
  *
  * # Safety
  * As `sea_coupled_step`; `out` must be NULL or hold `n` `SeaCoupledOutput`s, `report` NULL or
  * writable.
  */
 SeaStatus sea_coupled_step_detailed(SeaJoint *const *joints,
+                                    size_t n,
+                                    double dt_s,
+                                    size_t substeps,
+                                    const double *q,
+                                    const double *qd,
+                                    const double *inverse_mass,
+                                    const double *other_dv,
+                                    SeaCoupledOutput *out,
+                                    SeaCoupledReport *report);
+
+/**
+ * Makes an n-joint coupler and writes its handle into `*out` (NULL on failure). It holds no
+ * joints: pass them to each `sea_coupler_step`. Its buffers grow to the largest `n` it is given
+ * (O(n²) memory) and are kept until `sea_coupler_free`. Returns `SEA_ERR_NULL` when `out` is
+ * NULL.
+ *
+ * # Safety
+ * `out` must be NULL or point to a writable `SeaCoupler*`.
+ */
+SeaStatus sea_coupler_new(SeaCoupler **out);
+
+/**
+ * Frees a coupler made by `sea_coupler_new`; NULL is ignored. The joints it stepped are not
+ * touched.
+ *
+ * # Safety
+ * `coupler` must be NULL or a live handle from `sea_coupler_new`, not used afterwards.
+ */
+void sea_coupler_free(SeaCoupler *coupler);
+
+/**
+ * The per-step form of `sea_coupled_step`: steps the `n` joints `joints[0..n]` that drive the
+ * `n` degrees of freedom of one body, coupled through the body's inverse mass matrix, and writes
+ * the torque for each degree of freedom into `torque_out[0..n]` (N·m, to apply over the whole
+ * step). Allocates nothing once `coupler` has been used with an `n` at least this large; the
+ * results are bit for bit those of `sea_coupled_step`.
+ *
+ * `dt_s` in s (finite, > 0); `substeps` >= 1 the host's sub-steps per step; `q[0..n]` (rad)
+ * and `qd[0..n]` (rad/s) the angles and velocities at the start of the step;
+ * `inverse_mass[0..n*n]` the row-major block of the inverse mass matrix on these degrees of
+ * freedom (1/(kg·m²)); `other_dv[0..n]` (rad/s) the change of velocity every force except the
+ * SEAs causes over the step. Every input is read before any output is written, so the arrays may
+ * overlap. Returns `SEA_ERR_INVALID_ARGUMENT` for `n` = 0, an `n*n` that overflows, a repeated
+ * joint handle, bad numbers; `SEA_ERR_NULL` for a NULL coupler, array or joint. Arguments are
+ * checked before any joint is stepped, so a refused call leaves every joint as it was.
+ *
+ * # Safety
+ * `coupler` must be NULL or a live `SeaCoupler`; `joints` NULL or `n` handles, each NULL or a
+ * live `SeaJoint`; none of them used by another thread during the call. `q`, `qd`, `other_dv`
+ * and `torque_out` must be NULL or hold `n` doubles, `inverse_mass` NULL or `n*n` doubles.
+ */
+SeaStatus sea_coupler_step(SeaCoupler *coupler,
+                           SeaJoint *const *joints,
+                           size_t n,
+                           double dt_s,
+                           size_t substeps,
+                           const double *q,
+                           const double *qd,
+                           const double *inverse_mass,
+                           const double *other_dv,
+                           double *torque_out);
+
+/**
+ * As `sea_coupler_step`, writing the whole exchange of each degree of freedom into `out[0..n]`
+ * (torque N·m, load angle rad, load velocity rad/s, own change of velocity rad/s), and how the
+ * coupled solve went into `*report` when `report` is not NULL. The per-step form of
+ * `sea_coupled_step_detailed`: allocates nothing once the coupler's buffers have grown to `n`.
+ *
+ * # Safety
+ * As `sea_coupler_step`; `out` must be NULL or hold `n` `SeaCoupledOutput`s, `report` NULL or
+ * writable.
+ */
+SeaStatus sea_coupler_step_detailed(SeaCoupler *coupler,
+                                    SeaJoint *const *joints,
                                     size_t n,
                                     double dt_s,
                                     size_t substeps,

@@ -6,8 +6,9 @@
 //! of freedom, the angle and velocity at the start of the step and the change of velocity that
 //! every force except the SEAs will cause over the step (0 for a free hinge without gravity).
 
-use sea_core::coupling::{self, Coupler, DofInput, DofOutput, StepSpec};
+use sea_core::coupling::{self, DofInput, DofOutput, StepSpec};
 
+use crate::coupler::SeaCoupler;
 use crate::error::{guard, FfiError, SeaStatus};
 use crate::ffi;
 use crate::joint::SeaJoint;
@@ -68,7 +69,7 @@ impl From<coupling::StepReport> for SeaCoupledReport {
 }
 
 /// Checks `dt_s` and `substeps` before anything is stepped.
-fn spec(dt_s: f64, substeps: usize) -> Result<StepSpec, FfiError> {
+pub(crate) fn spec(dt_s: f64, substeps: usize) -> Result<StepSpec, FfiError> {
     if !(dt_s.is_finite() && dt_s > 0.0) {
         return Err(FfiError::invalid(format!(
             "step length dt_s = {dt_s} s must be finite and > 0"
@@ -81,7 +82,7 @@ fn spec(dt_s: f64, substeps: usize) -> Result<StepSpec, FfiError> {
 }
 
 /// Refuses a non-finite load state of DOF `i` before any joint is touched.
-fn finite_load(i: usize, angle: f64, velocity: f64) -> Result<(), FfiError> {
+pub(crate) fn finite_load(i: usize, angle: f64, velocity: f64) -> Result<(), FfiError> {
     if angle.is_finite() && velocity.is_finite() {
         Ok(())
     } else {
@@ -141,72 +142,6 @@ pub unsafe extern "C" fn sea_joint_step_coupled(
     })
 }
 
-/// The shared body of the n-joint steps: reads every input, steps, and returns the outputs.
-///
-/// # Safety
-/// As for `sea_coupled_step_detailed`, without the output arrays.
-#[allow(clippy::too_many_arguments)]
-unsafe fn coupled(
-    joints: *const *mut SeaJoint,
-    n: usize,
-    dt_s: f64,
-    substeps: usize,
-    q: *const f64,
-    qd: *const f64,
-    inverse_mass: *const f64,
-    other_dv: *const f64,
-) -> Result<(Vec<DofOutput>, coupling::StepReport), FfiError> {
-    if n == 0 {
-        return Err(FfiError::invalid(
-            "n (the number of joints) must be at least 1",
-        ));
-    }
-    let spec = spec(dt_s, substeps)?;
-    let nn = n
-        .checked_mul(n)
-        .ok_or_else(|| FfiError::invalid(format!("n = {n} is too large")))?;
-    // Inputs are copied before anything is written, so the arrays may overlap the outputs.
-    // SAFETY: `joints` is NULL or holds `n` pointers (contract).
-    let handles = unsafe { ffi::read_array(joints, n, "joints")? };
-    // SAFETY: each array is NULL or holds the stated count (contract), as are those below.
-    let q = unsafe { ffi::read_array(q, n, "q")? };
-    // SAFETY: see above.
-    let qd = unsafe { ffi::read_array(qd, n, "qd")? };
-    // SAFETY: see above.
-    let w = unsafe { ffi::read_array(inverse_mass, nn, "inverse_mass")? };
-    // SAFETY: see above.
-    let dv = unsafe { ffi::read_array(other_dv, n, "other_dv")? };
-    for i in 0..n {
-        finite_load(i, q[i], qd[i])?;
-    }
-    if let Some(i) = handles.iter().position(|h| h.is_null()) {
-        return Err(FfiError::null(&format!("joints[{i}]")));
-    }
-    let mut sorted = handles.clone();
-    sorted.sort_unstable();
-    if sorted.windows(2).any(|p| p[0] == p[1]) {
-        return Err(FfiError::invalid(
-            "the same joint handle appears twice in `joints`",
-        ));
-    }
-    let mut refs: Vec<&mut sea_core::SeaJoint> = Vec::with_capacity(n);
-    for &h in &handles {
-        // SAFETY: non-NULL, live and unshared (contract), and distinct (checked above), so
-        // the mutable borrows do not alias.
-        refs.push(&mut unsafe { ffi::borrow_mut(h, "joints[i]")? }.inner);
-    }
-    let dofs: Vec<DofInput> = (0..n)
-        .map(|i| DofInput {
-            angle_rad: q[i],
-            velocity_rad_s: qd[i],
-            other_dv_rad_s: dv[i],
-        })
-        .collect();
-    let mut outs = vec![DofOutput::default(); n];
-    let report = Coupler::new().step(spec, &mut refs[..], &dofs, Some(&w), &mut outs)?;
-    Ok((outs, report))
-}
-
 /// Steps the `n` joints `joints[0..n]` that drive the `n` degrees of freedom of one body,
 /// coupled through the body's inverse mass matrix, and writes the torque for each degree of
 /// freedom into `torque_out[0..n]` (N·m, to apply over the whole step).
@@ -217,6 +152,10 @@ unsafe fn coupled(
 /// freedom (1/(kg·m²)); `other_dv[0..n]` (rad/s) the change of velocity every force except the
 /// SEAs causes over the step. Returns `SEA_ERR_INVALID_ARGUMENT` for `n` = 0, a repeated joint
 /// handle, bad numbers; `SEA_ERR_NULL` for a NULL array or joint.
+///
+/// This one-shot form builds a temporary `SeaCoupler` and so allocates on every call; a host
+/// stepping every frame should make one with `sea_coupler_new` and call `sea_coupler_step`,
+/// which gives the same results bit for bit without allocating.
 ///
 /// # Safety
 /// `joints` must be NULL or point to `n` handles, each NULL or a live `SeaJoint` not used by
@@ -237,18 +176,19 @@ pub unsafe extern "C" fn sea_coupled_step(
 ) -> SeaStatus {
     guard("sea_coupled_step", || {
         ffi::check_out_array(torque_out, n, "torque_out")?;
-        // SAFETY: the function's contract covers `coupled`'s.
-        let (outs, _) =
-            unsafe { coupled(joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv)? };
-        let torques: Vec<f64> = outs.iter().map(|o| o.torque_nm).collect();
+        let mut c = SeaCoupler::default();
+        // SAFETY: the function's contract covers `step_inner`'s.
+        unsafe { c.step_inner(joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv)? };
         // SAFETY: `torque_out` holds `n` doubles (contract, non-NULL checked).
-        unsafe { ffi::write_array(torque_out, &torques) };
+        unsafe { c.write_torques(torque_out) };
         Ok(())
     })
 }
 
 /// As `sea_coupled_step`, writing the whole exchange of each degree of freedom into
 /// `out[0..n]`, and how the coupled solve went into `*report` when `report` is not NULL.
+/// Allocates on every call, like `sea_coupled_step`; `sea_coupler_step_detailed` is the
+/// per-step form.
 ///
 /// # Safety
 /// As `sea_coupled_step`; `out` must be NULL or hold `n` `SeaCoupledOutput`s, `report` NULL or
@@ -269,16 +209,12 @@ pub unsafe extern "C" fn sea_coupled_step_detailed(
 ) -> SeaStatus {
     guard("sea_coupled_step_detailed", || {
         ffi::check_out_array(out, n, "out")?;
-        // SAFETY: the function's contract covers `coupled`'s.
-        let (outs, r) =
-            unsafe { coupled(joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv)? };
-        let outs: Vec<SeaCoupledOutput> = outs.into_iter().map(Into::into).collect();
-        // SAFETY: `out` holds `n` outputs (contract, non-NULL checked).
-        unsafe { ffi::write_array(out, &outs) };
-        if !report.is_null() {
-            // SAFETY: non-NULL and writable (contract).
-            unsafe { ffi::write(report, r.into()) };
-        }
+        let mut c = SeaCoupler::default();
+        // SAFETY: the function's contract covers `step_inner`'s.
+        let r = unsafe { c.step_inner(joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv)? };
+        // SAFETY: `out` holds `n` outputs (contract, non-NULL checked); `report` NULL or
+        // writable.
+        unsafe { c.write_detailed(r, out, report) };
         Ok(())
     })
 }
@@ -291,6 +227,7 @@ mod tests {
     use crate::joint::{sea_joint_free, sea_joint_reset, SeaJointReset};
     use crate::params::{sea_params_free, sea_params_preset, sea_params_without_losses};
     use crate::telemetry::{sea_joint_telemetry, SeaTelemetry};
+    use sea_core::coupling::Coupler;
     use std::ptr;
 
     fn lossless_passive() -> *mut SeaJoint {

@@ -131,6 +131,49 @@ pub(crate) unsafe fn read_array<T: Copy>(
     Ok(out)
 }
 
+/// Copies `len` values from the caller's array `ptr` (which may be NULL only if `len` is 0) into
+/// `buf`, replacing what it held. Allocates only when `buf` has less capacity than `len`.
+///
+/// # Safety
+/// `ptr` is NULL or points to `len` readable values of `T`.
+pub(crate) unsafe fn read_array_into<T: Copy>(
+    ptr: *const T,
+    len: usize,
+    what: &str,
+    buf: &mut Vec<T>,
+) -> Result<(), FfiError> {
+    buf.clear();
+    // SAFETY: the caller's contract for `ptr` and `len`.
+    unsafe { read_each(ptr, len, what, |_, v| buf.push(v)) }?;
+    Ok(())
+}
+
+/// Calls `each(i, ptr[i])` for the `len` values of the caller's array `ptr` (which may be NULL
+/// only if `len` is 0), after checking the pointer and the length. Allocates nothing.
+///
+/// # Safety
+/// `ptr` is NULL or points to `len` readable values of `T`.
+pub(crate) unsafe fn read_each<T: Copy>(
+    ptr: *const T,
+    len: usize,
+    what: &str,
+    mut each: impl FnMut(usize, T),
+) -> Result<(), FfiError> {
+    if len == 0 {
+        return Ok(());
+    }
+    if ptr.is_null() {
+        return Err(FfiError::null(what));
+    }
+    check_len::<T>(len, what)?;
+    for i in 0..len {
+        // SAFETY: `i < len` and the caller guarantees `len` readable values; no alignment is
+        // assumed.
+        each(i, unsafe { ptr.add(i).read_unaligned() });
+    }
+    Ok(())
+}
+
 /// Checks that `ptr` can receive `len` values: non-NULL unless `len` is 0.
 pub(crate) fn check_out_array<T>(ptr: *mut T, len: usize, what: &str) -> Result<(), FfiError> {
     if len > 0 && ptr.is_null() {

@@ -7,9 +7,9 @@
 //!
 //! Conventions, the same for every function:
 //!
-//! - Objects are opaque handles ([`SeaParams`], [`SeaJoint`]) made by a `*_new`, `*_preset`,
-//!   `*_from_toml` or `*_clone` function that writes the handle into an out-pointer, and released
-//!   by the matching `*_free`, which accepts NULL.
+//! - Objects are opaque handles ([`SeaParams`], [`SeaJoint`], [`SeaCoupler`]) made by a
+//!   `*_new`, `*_preset`, `*_from_toml` or `*_clone` function that writes the handle into an
+//!   out-pointer, and released by the matching `*_free`, which accepts NULL.
 //! - Every function that can fail returns a [`SeaStatus`]; [`SeaStatus::SEA_OK`] is 0. On an
 //!   error, [`sea_last_error_message`] gives a sentence naming what was wrong, for this thread.
 //!   Out-pointers are written only on success (handle out-pointers are set to NULL on failure).
@@ -30,6 +30,8 @@
 //! - [`joint`]: [`SeaJoint`] handles: create, clone, reset, step.
 //! - [`command`]: [`SeaCommand`] and the per-mode command setters.
 //! - [`coupled`]: the energy-consistent coupled steps, one joint or n joints of one body.
+//! - [`coupler`]: [`SeaCoupler`] handles: the n-joint step with its buffers kept, allocation-free
+//!   per step.
 //! - [`state`]: the flat lossless state vector (save and restore).
 //! - [`telemetry`]: [`SeaTelemetry`], everything observable about a joint in one call.
 #![warn(missing_docs)]
@@ -37,6 +39,7 @@
 
 pub mod command;
 pub mod coupled;
+pub mod coupler;
 pub mod error;
 mod ffi;
 pub mod joint;
@@ -46,6 +49,7 @@ pub mod telemetry;
 
 pub use command::*;
 pub use coupled::*;
+pub use coupler::*;
 pub use error::*;
 pub use joint::*;
 pub use params::*;

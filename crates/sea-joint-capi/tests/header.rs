@@ -34,6 +34,7 @@ fn header_declares_every_exported_function() {
         include_str!("../src/joint.rs"),
         include_str!("../src/command.rs"),
         include_str!("../src/coupled.rs"),
+        include_str!("../src/coupler.rs"),
         include_str!("../src/state.rs"),
         include_str!("../src/telemetry.rs"),
     ];

@@ -3,9 +3,9 @@
  * run by `cargo test -p sea-joint-capi --test c_api` (tests/c_api.rs).
  *
  * It checks by itself: presets and TOML, error statuses and messages, state and clone replay,
- * energy conservation of the coupled step on a free hinge, and NULL / bad arguments. For the
- * bit-for-bit comparison with the Rust SeaJoint it prints the torques of fixed runs as the hex
- * of their IEEE-754 bits, one per line:
+ * energy conservation of the coupled step on a free hinge, the SeaCoupler against the one-shot
+ * coupled step, and NULL / bad arguments. For the bit-for-bit comparison with the Rust SeaJoint
+ * it prints the torques of fixed runs as the hex of their IEEE-754 bits, one per line:
  *
  *   torque <run> <step> <16 hex digits>      runs: seed7, seed8, reset7
  *   coupled <step> <hex joint 0> <hex joint 1>
@@ -289,10 +289,8 @@ static void test_replay(void) {
     sea_params_free(p);
 }
 
-/* Two joints on one body through a fixed inverse mass (printed for tests/c_api.rs). */
-static void test_coupled_n(void) {
-    SeaParams *p = preset();
-    SeaJoint *j[2] = {NULL, NULL};
+/* Joints 0 and 1 of the coupled run: seeds 11 and 12, a torque and an impedance command. */
+static void coupled_pair(SeaParams *p, SeaJoint **j) {
     CHECK_OK(sea_joint_new_with_seed(p, 11, &j[0]));
     CHECK_OK(sea_joint_new_with_seed(p, 12, &j[1]));
     CHECK_OK(sea_joint_command_torque(j[0], 0.3));
@@ -306,26 +304,49 @@ static void test_coupled_n(void) {
     SeaCommand back;
     CHECK_OK(sea_joint_get_command(j[1], &back));
     CHECK(back.kind == SEA_COMMAND_IMPEDANCE && back.stiffness_nm_per_rad == 5.0);
+}
+
+/* Two joints on one body through a fixed inverse mass, stepped through a SeaCoupler (printed
+ * for tests/c_api.rs), and a second pair through the one-shot sea_coupled_step, which must give
+ * the same bits. */
+static void test_coupled_n(void) {
+    SeaParams *p = preset();
+    SeaJoint *j[2] = {NULL, NULL};
+    SeaJoint *k[2] = {NULL, NULL};
+    coupled_pair(p, j);
+    coupled_pair(p, k);
+    SeaCoupler *coupler = NULL;
+    CHECK_OK(sea_coupler_new(&coupler));
+    CHECK(coupler != NULL);
 
     const double w[4] = {2.0, 0.5, 0.5, 3.0};
     const double dv[2] = {1e-4, -2e-4};
+    int same = 1;
     for (int i = 0; i < REPLAY_STEPS; i++) {
         double t = (double)i * DT;
         double q[2] = {0.1 * t, -0.2 * t};
         double qd[2] = {0.1, -0.2};
         double tau[2] = {NAN, NAN};
-        CHECK_OK(sea_coupled_step(j, 2, DT, 1, q, qd, w, dv, tau));
+        double once[2] = {NAN, NAN};
+        CHECK_OK(sea_coupler_step(coupler, j, 2, DT, 1, q, qd, w, dv, tau));
+        CHECK_OK(sea_coupled_step(k, 2, DT, 1, q, qd, w, dv, once));
+        same = same && same_bits(tau, once, 2);
         printf("coupled %d %016" PRIx64 " %016" PRIx64 "\n", i, bits(tau[0]), bits(tau[1]));
     }
+    CHECK(same);
 
-    /* The detailed form reports the solve. */
-    SeaCoupledOutput out[2];
-    SeaCoupledReport report;
+    /* The detailed forms report the solve, the same way. */
+    SeaCoupledOutput out[2], out_once[2];
+    SeaCoupledReport report, report_once;
     double q[2] = {0.0, 0.0}, qd[2] = {0.0, 0.0};
-    CHECK_OK(sea_coupled_step_detailed(j, 2, DT, 1, q, qd, w, dv, out, &report));
+    CHECK_OK(sea_coupler_step_detailed(coupler, j, 2, DT, 1, q, qd, w, dv, out, &report));
+    CHECK_OK(sea_coupled_step_detailed(k, 2, DT, 1, q, qd, w, dv, out_once, &report_once));
     CHECK(report.predicted && !report.unconverged && report.iterations >= 1);
+    CHECK(report.iterations == report_once.iterations);
     CHECK(isfinite(out[0].torque_nm) && isfinite(out[1].own_dv_rad_s));
-    CHECK_OK(sea_coupled_step_detailed(j, 2, DT, 1, q, qd, w, dv, out, NULL));
+    CHECK(memcmp(out, out_once, sizeof out) == 0);
+    CHECK_OK(sea_coupler_step_detailed(coupler, j, 2, DT, 1, q, qd, w, dv, out, NULL));
+    CHECK_OK(sea_coupled_step_detailed(k, 2, DT, 1, q, qd, w, dv, out, NULL));
 
     /* Bad arguments: nothing is stepped. */
     SeaTelemetry before, after;
@@ -348,11 +369,30 @@ static void test_coupled_n(void) {
     CHECK_STATUS(sea_coupled_step(j, 2, DT, 1, q, qd, bad_w, dv, tau), SEA_ERR_INVALID_ARGUMENT);
     double bad_q[2] = {INFINITY, 0.0};
     CHECK_STATUS(sea_coupled_step(j, 2, DT, 1, bad_q, qd, w, dv, tau), SEA_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(sea_coupler_step(NULL, j, 2, DT, 1, q, qd, w, dv, tau), SEA_ERR_NULL);
+    CHECK(strstr(sea_last_error_message(), "coupler") != NULL);
+    CHECK_STATUS(sea_coupler_step(coupler, dup, 2, DT, 1, q, qd, w, dv, tau),
+                 SEA_ERR_INVALID_ARGUMENT);
+    CHECK(strstr(sea_last_error_message(), "twice") != NULL);
+    CHECK_STATUS(sea_coupler_step(coupler, with_null, 2, DT, 1, q, qd, w, dv, tau), SEA_ERR_NULL);
+    CHECK_STATUS(sea_coupler_step(coupler, j, 0, DT, 1, q, qd, w, dv, tau),
+                 SEA_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(sea_coupler_step(coupler, j, 2, DT, 1, bad_q, qd, w, dv, tau),
+                 SEA_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(sea_coupler_step_detailed(coupler, j, 2, DT, 1, q, qd, bad_w, dv, out, NULL),
+                 SEA_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(sea_coupler_step_detailed(coupler, j, 2, DT, 1, q, qd, w, dv, NULL, NULL),
+                 SEA_ERR_NULL);
+    CHECK_STATUS(sea_coupler_new(NULL), SEA_ERR_NULL);
     CHECK_OK(sea_joint_telemetry(j[0], &after));
     CHECK(after.ticks == before.ticks && after.time_s == before.time_s);
 
+    sea_coupler_free(coupler);
+    sea_coupler_free(NULL);
     sea_joint_free(j[0]);
     sea_joint_free(j[1]);
+    sea_joint_free(k[0]);
+    sea_joint_free(k[1]);
     sea_params_free(p);
 }
 
