@@ -711,34 +711,13 @@ impl PyBank {
     /// `load_work_j`.
     fn energy<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
-        d.set_item(
-            "electrical_input_j",
-            self.telemetry(py, |j| j.energy().electrical_input_j)?,
-        )?;
-        d.set_item(
-            "motor_work_j",
-            self.telemetry(py, |j| j.energy().motor_work_j)?,
-        )?;
-        d.set_item(
-            "winding_loss_j",
-            self.telemetry(py, |j| j.energy().winding_loss_j)?,
-        )?;
-        d.set_item(
-            "gearbox_loss_j",
-            self.telemetry(py, |j| j.energy().gearbox_loss_j)?,
-        )?;
-        d.set_item(
-            "friction_loss_j",
-            self.telemetry(py, |j| j.energy().friction_loss_j)?,
-        )?;
-        d.set_item(
-            "spring_loss_j",
-            self.telemetry(py, |j| j.energy().spring_loss_j)?,
-        )?;
-        d.set_item(
-            "load_work_j",
-            self.telemetry(py, |j| j.energy().load_work_j)?,
-        )?;
+        for (k, (name, _)) in sea_joint::EnergyLedger::default()
+            .named()
+            .iter()
+            .enumerate()
+        {
+            d.set_item(*name, self.telemetry(py, |j| j.energy().named()[k].1)?)?;
+        }
         Ok(d)
     }
 

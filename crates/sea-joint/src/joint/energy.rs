@@ -38,4 +38,18 @@ impl EnergyLedger {
     pub fn dissipated_j(&self) -> f64 {
         self.winding_loss_j + self.gearbox_loss_j + self.friction_loss_j + self.spring_loss_j
     }
+
+    /// Every flow with its field name, in declaration order: what bindings and the flat state
+    /// iterate over, so a new flow is added in one place.
+    pub fn named(&self) -> [(&'static str, f64); 7] {
+        [
+            ("electrical_input_j", self.electrical_input_j),
+            ("motor_work_j", self.motor_work_j),
+            ("winding_loss_j", self.winding_loss_j),
+            ("gearbox_loss_j", self.gearbox_loss_j),
+            ("friction_loss_j", self.friction_loss_j),
+            ("spring_loss_j", self.spring_loss_j),
+            ("load_work_j", self.load_work_j),
+        ]
+    }
 }

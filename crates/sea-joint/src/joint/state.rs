@@ -286,16 +286,7 @@ impl SeaJoint {
         w.f64(self.desired_current);
         w.f64(self.load_angle);
         w.f64(self.load_velocity);
-        let e = &self.energy;
-        for x in [
-            e.electrical_input_j,
-            e.motor_work_j,
-            e.winding_loss_j,
-            e.gearbox_loss_j,
-            e.friction_loss_j,
-            e.spring_loss_j,
-            e.load_work_j,
-        ] {
+        for (_, x) in self.energy.named() {
             w.f64(x);
         }
         w.f64(self.initial_stored_j);
