@@ -95,7 +95,7 @@ const FD_STEP: f64 = 1e-6;
 /// times `1 + |v̄|` (rad/s): a thousand times the round-off of the residual itself.
 const RESIDUAL_TOL: f64 = 1e-12;
 /// A prediction that ends its iterations with a relative residual above this counts as
-/// unconverged ([`StepReport::unconverged`]). Between [`RESIDUAL_TOL`] and this is round-off:
+/// unconverged ([`StepReport::unconverged`]). Between the convergence tolerance (1e-12) and this is round-off:
 /// iterations that stall at 2e-12 to 5e-12 were seen in the arm's collisions.
 pub const UNCONVERGED_TOL: f64 = 1e-9;
 /// A Newton update smaller than this times `1 + |v̄|` is too short for a secant slope (its

@@ -22,6 +22,14 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
+//! # Files
+//!
+//! `mod.rs` is [`SeaDrive`] (attach, apply, accessors); `attachment.rs` one attached SEA and
+//! its options; `step.rs` one step per multibody (the DOFs' state, `W`, the call into
+//! [`crate::coupling`], the torques on the links); `mass.rs` the mass matrix from the body
+//! jacobians; `links.rs` the checks of a multibody's links and DOFs; `error.rs` the errors;
+//! `rig.rs` the one-link test rig.
+//!
 //! # What rapier does that a drive has to undo or respect
 //!
 //! - **Default joint damping.** rapier gives every free angular DOF of a multibody joint a
@@ -54,7 +62,7 @@
 //! multibody's mass matrix from the body jacobians (`W` = the block of `M⁻¹` on the attached
 //! DOFs), learns the velocity change due to everything else (gravity, contacts, rapier's own
 //! damping, other drives' cross-coupling) from the previous step ([`OtherForces`]), and hands
-//! the attached DOFs of each multibody to one [`Coupler`] step ([`Coupling::Implicit`], the
+//! the attached DOFs of each multibody to one [`Coupler`](crate::coupling::Coupler) step ([`Coupling::Implicit`], the
 //! default). Measured over 10 s (`rapier_energy`, 0.05 kg·m² link, `dt` = 1 ms, losses off):
 //! drift ≤ 5.1e-6 with the thesis spring and ≤ 4.0e-5 with a spring 200× stiffer (ω·dt ≈ 0.7),
 //! backlash included; the naive coupling ([`Coupling::Explicit`]) loses 19 % in 2 s and 65 % in
@@ -72,294 +80,27 @@
 //! ([`SeaDrive::prediction_fallbacks`]). Call `RigidBody::recompute_mass_properties_from_colliders`
 //! after building to avoid it, as [`SingleLinkRig`] does.
 
+mod attachment;
+mod error;
+mod links;
+mod mass;
 mod rig;
+mod step;
 
 pub use crate::coupling::Coupling;
+pub use attachment::{AttachOptions, Attachment, AttachmentId};
+pub use error::RapierAdapterError;
 pub use rig::SingleLinkRig;
 
-use crate::coupling::{
-    cholesky, cholesky_solve, Coupler, CouplingError, DofInput, DofOutput, JointSlots, OtherForces,
-    StepSpec,
-};
-use crate::{SeaJoint, StepError};
+use crate::coupling::OtherForces;
+use crate::SeaJoint;
+use links::{check_link_bodies, revolute_dof};
 use rapier3d::dynamics::{
-    IntegrationParameters, JointAxis, JointMotor, Multibody, MultibodyJointHandle,
-    MultibodyJointSet, RigidBodyHandle, RigidBodySet,
+    IntegrationParameters, JointAxis, JointMotor, MultibodyJointHandle, MultibodyJointSet,
+    RigidBodyHandle, RigidBodySet,
 };
-use rapier3d::math::{Real, Vector};
-
-/// Marks a kinematic DOF in the reduced index map.
-const NONE: usize = usize::MAX;
-/// What can go wrong attaching or driving a joint. Every variant names the joint.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum RapierAdapterError {
-    /// The handle is not (or no longer) in the `MultibodyJointSet`.
-    #[error("joint `{name}`: multibody joint handle {handle:?} is not in the MultibodyJointSet")]
-    UnknownHandle {
-        /// The attachment's name.
-        name: String,
-        /// The handle given.
-        handle: MultibodyJointHandle,
-    },
-    /// The handle is a multibody's root link, which has no parent to push against.
-    #[error(
-        "joint `{name}`: handle {handle:?} is the root of its multibody; only a joint between a \
-         parent and a child link can be driven"
-    )]
-    RootLink {
-        /// The attachment's name.
-        name: String,
-        /// The handle given.
-        handle: MultibodyJointHandle,
-    },
-    /// The axis is linear or locked.
-    #[error("joint `{name}`: axis {axis:?} of handle {handle:?} is not a free angular DOF")]
-    NotFreeAngular {
-        /// The attachment's name.
-        name: String,
-        /// The handle given.
-        handle: MultibodyJointHandle,
-        /// The axis given.
-        axis: JointAxis,
-    },
-    /// The joint has more than one free angular DOF (a spherical joint), whose coordinates are
-    /// not angles about a fixed axis.
-    #[error(
-        "joint `{name}`: handle {handle:?} has {count} free angular DOFs; only a joint with \
-         exactly one (revolute, or revolute plus slides) can be driven"
-    )]
-    NotRevolute {
-        /// The attachment's name.
-        name: String,
-        /// The handle given.
-        handle: MultibodyJointHandle,
-        /// Its number of free angular DOFs.
-        count: u32,
-    },
-    /// The joint is kinematic: rapier ignores forces on it.
-    #[error("joint `{name}`: handle {handle:?} is a kinematic multibody joint")]
-    Kinematic {
-        /// The attachment's name.
-        name: String,
-        /// The handle given.
-        handle: MultibodyJointHandle,
-    },
-    /// Another attachment already drives this DOF.
-    #[error("joint `{name}`: axis {axis:?} of handle {handle:?} is already driven by `{other}`")]
-    AlreadyAttached {
-        /// The attachment's name.
-        name: String,
-        /// The handle given.
-        handle: MultibodyJointHandle,
-        /// The axis given.
-        axis: JointAxis,
-        /// The attachment that drives it.
-        other: String,
-    },
-    /// A body of the joint's multibody is missing, or a non-root link is not dynamic (rapier
-    /// would panic on either).
-    #[error("joint `{name}`: link body {body:?} of its multibody is {problem}")]
-    BadLinkBody {
-        /// The attachment's name.
-        name: String,
-        /// The offending body.
-        body: RigidBodyHandle,
-        /// "missing from the RigidBodySet" or "not dynamic".
-        problem: &'static str,
-    },
-    /// The joint refused the step (a non-finite angle or velocity from rapier, or a bad `dt`).
-    #[error("joint `{name}`: {source}")]
-    Step {
-        /// The attachment's name.
-        name: String,
-        /// Why.
-        #[source]
-        source: StepError,
-    },
-    /// The coupled step refused its input (a non-finite inverse mass).
-    #[error("joint `{name}`: {source}")]
-    Coupling {
-        /// The first attachment of the multibody.
-        name: String,
-        /// Why.
-        #[source]
-        source: CouplingError,
-    },
-    /// `IntegrationParameters::dt` is not finite and positive.
-    #[error("step length dt = {dt} s must be finite and > 0")]
-    BadStep {
-        /// The step length given, s.
-        dt: f64,
-    },
-    /// An attach option out of range.
-    #[error("joint `{name}`: option {option} = {value} is out of range ({expected})")]
-    BadOption {
-        /// The attachment's name.
-        name: String,
-        /// The option.
-        option: &'static str,
-        /// Its value.
-        value: f64,
-        /// What it must be.
-        expected: &'static str,
-    },
-    /// A rig dimension out of range (see [`SingleLinkRig::new`]).
-    #[error("rig: {what} = {value} is out of range ({expected})")]
-    BadRig {
-        /// The dimension.
-        what: &'static str,
-        /// Its value.
-        value: f64,
-        /// What it must be.
-        expected: &'static str,
-    },
-}
-
-/// Identifies an attachment in its [`SeaDrive`]; ids are never reused.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub struct AttachmentId(usize);
-
-impl AttachmentId {
-    /// Position of the attachment in [`SeaDrive::iter`].
-    pub fn index(self) -> usize {
-        self.0
-    }
-}
-
-/// How [`SeaDrive::attach_with`] leaves rapier's own joint dynamics on the attached DOF.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct AttachOptions {
-    /// rapier's joint damping on the DOF, N·m·s/rad (rapier's default is 0.1; the SEA models
-    /// its own losses, so the default here is 0).
-    pub rapier_damping_nm_s_per_rad: f64,
-    /// Keep a rapier joint motor on the axis (default: cleared).
-    pub keep_rapier_motor: bool,
-    /// Keep a rapier passive joint spring on the axis (default: cleared).
-    pub keep_rapier_spring: bool,
-}
-
-impl Default for AttachOptions {
-    fn default() -> Self {
-        Self {
-            rapier_damping_nm_s_per_rad: 0.0,
-            keep_rapier_motor: false,
-            keep_rapier_spring: false,
-        }
-    }
-}
-
-/// One SEA driving one angular DOF of a multibody joint.
-#[derive(Debug, Clone)]
-pub struct Attachment {
-    name: String,
-    handle: MultibodyJointHandle,
-    axis: JointAxis,
-    joint: SeaJoint,
-    /// The other forces' velocity change, learnt from the last step.
-    other_forces: OtherForces,
-    /// The torque this attachment put on (child, parent) at the last `apply`, to take back.
-    applied: Option<(RigidBodyHandle, RigidBodyHandle, Vector)>,
-    torque_nm: f64,
-    load_angle_rad: f64,
-    load_velocity_rad_s: f64,
-    rapier_angle_rad: f64,
-    rapier_velocity_rad_s: f64,
-}
-
-impl Attachment {
-    /// The name given at attach time (used in errors).
-    pub fn name(&self) -> &str {
-        &self.name
-    }
-
-    /// The driven multibody joint.
-    pub fn handle(&self) -> MultibodyJointHandle {
-        self.handle
-    }
-
-    /// The driven axis of that joint.
-    pub fn axis(&self) -> JointAxis {
-        self.axis
-    }
-
-    /// The SEA.
-    pub fn joint(&self) -> &SeaJoint {
-        &self.joint
-    }
-
-    /// The SEA, to command or reset it.
-    pub fn joint_mut(&mut self) -> &mut SeaJoint {
-        &mut self.joint
-    }
-
-    /// Torque put on the link by the last [`SeaDrive::apply`] (the joint's mean torque over that
-    /// step), N·m about the joint axis.
-    pub fn torque_nm(&self) -> f64 {
-        self.torque_nm
-    }
-
-    /// Load angle given to the joint at the last `apply`: `q − h·q̇/2`, rad.
-    pub fn load_angle_rad(&self) -> f64 {
-        self.load_angle_rad
-    }
-
-    /// Load velocity given to the joint at the last `apply` (the predicted mean over the step),
-    /// rad/s.
-    pub fn load_velocity_rad_s(&self) -> f64 {
-        self.load_velocity_rad_s
-    }
-
-    /// The DOF's rapier angle read at the last `apply`, rad.
-    pub fn rapier_angle_rad(&self) -> f64 {
-        self.rapier_angle_rad
-    }
-
-    /// The DOF's rapier velocity read at the last `apply`, rad/s.
-    pub fn rapier_velocity_rad_s(&self) -> f64 {
-        self.rapier_velocity_rad_s
-    }
-}
-
-/// Per-attachment working values of one step.
-#[derive(Debug, Clone, Copy)]
-struct Work {
-    attachment: usize,
-    reduced: usize,
-    child: RigidBodyHandle,
-    parent: RigidBodyHandle,
-    axis_world: Vector,
-}
-
-/// Buffers reused from step to step (they grow with the largest multibody and never shrink).
-#[derive(Debug, Clone, Default)]
-struct Scratch {
-    done: Vec<bool>,
-    group: Vec<usize>,
-    work: Vec<Work>,
-    dofs: Vec<DofInput>,
-    out: Vec<DofOutput>,
-    reduced: Vec<usize>,
-    mass: Vec<f64>,
-    column: Vec<f64>,
-    w: Vec<f64>,
-    coupler: Coupler,
-}
-
-/// The joints of one multibody's attachments, in the order of its `Work` rows, as the
-/// coupled step sees them.
-struct GroupSlots<'a> {
-    attachments: &'a mut [Attachment],
-    work: &'a [Work],
-}
-
-impl JointSlots for GroupSlots<'_> {
-    fn count(&self) -> usize {
-        self.work.len()
-    }
-    fn slot(&mut self, i: usize) -> &mut SeaJoint {
-        &mut self.attachments[self.work[i].attachment].joint
-    }
-}
+use rapier3d::math::Real;
+use step::{drive_multibody, Counters, Scratch, StepSettings};
 
 /// A set of SEA joints driving DOFs of rapier multibody joints. See the [module](self) docs.
 #[derive(Debug, Clone, Default)]
@@ -369,54 +110,6 @@ pub struct SeaDrive {
     coupling: Coupling,
     counters: Counters,
     scratch: Scratch,
-}
-
-/// The free angular DOFs of a joint from its locked-axes bits: how many, and the first as
-/// `(spatial axis index, index among the joint's free DOFs)`.
-fn free_angular(locked_bits: u8) -> (u32, Option<(usize, usize)>) {
-    let is_free = |i: usize| locked_bits & (1 << i) == 0;
-    let free_lin = (0..3).filter(|&i| is_free(i)).count();
-    let count = (3..6).filter(|&i| is_free(i)).count() as u32;
-    let first = (3..6).find(|&i| is_free(i)).map(|a| (a, free_lin));
-    (count, first)
-}
-
-fn unit_axis(index: usize) -> Vector {
-    match index {
-        0 => Vector::X,
-        1 => Vector::Y,
-        _ => Vector::Z,
-    }
-}
-
-/// Checks that every link body of `mb` exists and that non-root ones are dynamic, which
-/// `Multibody::forward_kinematics` assumes (it panics otherwise).
-fn check_link_bodies(
-    mb: &Multibody,
-    bodies: &RigidBodySet,
-    name: &str,
-) -> Result<(), RapierAdapterError> {
-    for link in mb.links() {
-        let body = link.rigid_body_handle();
-        match bodies.get(body) {
-            None => {
-                return Err(RapierAdapterError::BadLinkBody {
-                    name: name.to_string(),
-                    body,
-                    problem: "missing from the RigidBodySet",
-                })
-            }
-            Some(rb) if !link.is_root() && !rb.is_dynamic() => {
-                return Err(RapierAdapterError::BadLinkBody {
-                    name: name.to_string(),
-                    body,
-                    problem: "not dynamic",
-                })
-            }
-            Some(_) => {}
-        }
-    }
-    Ok(())
 }
 
 impl SeaDrive {
@@ -541,18 +234,7 @@ impl SeaDrive {
             return Err(unknown(name));
         };
         let axis_index = axis as usize;
-        let locked = link.joint().data.locked_axes.bits();
-        if axis_index < 3 || locked & (1 << axis_index) != 0 {
-            return Err(RapierAdapterError::NotFreeAngular { name, handle, axis });
-        }
-        let (count, free) = free_angular(locked);
-        let Some((_, local)) = free.filter(|_| count == 1) else {
-            return Err(RapierAdapterError::NotRevolute {
-                name,
-                handle,
-                count,
-            });
-        };
+        let local = revolute_dof(link, axis, &name, handle)?;
         if link.joint().kinematic {
             return Err(RapierAdapterError::Kinematic { name, handle });
         }
@@ -757,284 +439,4 @@ impl SeaDrive {
         }
         Ok(())
     }
-}
-
-/// What one [`SeaDrive::apply`] needs to know about the step.
-#[derive(Debug, Clone, Copy)]
-struct StepSettings {
-    dt: f64,
-    substeps: Option<usize>,
-    num_solver_iterations: usize,
-    coupling: Coupling,
-}
-
-/// The drive's diagnostic counters (see [`SeaDrive::prediction_fallbacks`] and
-/// [`SeaDrive::prediction_unconverged`]).
-#[derive(Debug, Clone, Copy, Default)]
-struct Counters {
-    fallbacks: u64,
-    unconverged: u64,
-}
-
-/// One step of the attachments in `scratch.group`, all on the multibody `mb`.
-fn drive_multibody(
-    attachments: &mut [Attachment],
-    scratch: &mut Scratch,
-    settings: &StepSettings,
-    counters: &mut Counters,
-    mb: &mut Multibody,
-    bodies: &mut RigidBodySet,
-) -> Result<(), RapierAdapterError> {
-    let StepSettings {
-        dt,
-        substeps,
-        num_solver_iterations,
-        coupling,
-    } = *settings;
-    check_link_bodies(mb, bodies, &attachments[scratch.group[0]].name)?;
-    // The pipeline does this at the start of its step too; here it settles the root and makes
-    // the poses and body jacobians current.
-    mb.forward_kinematics(bodies, true);
-
-    let substeps = substeps.unwrap_or_else(|| {
-        let extra = mb
-            .links()
-            .filter_map(|l| bodies.get(l.rigid_body_handle()))
-            .map(|rb| rb.additional_solver_iterations())
-            .max()
-            .unwrap_or(0);
-        num_solver_iterations.max(1) + extra
-    });
-
-    // Reduced (non-kinematic) DOF numbering, as rapier's solver sees it.
-    let ndofs = mb.ndofs();
-    scratch.reduced.clear();
-    scratch.reduced.resize(ndofs, NONE);
-    let mut nr = 0;
-    for link in mb.links() {
-        let kinematic = link.joint().kinematic;
-        for k in 0..link.joint().ndofs() {
-            if !kinematic {
-                scratch.reduced[link.assembly_id() + k] = nr;
-                nr += 1;
-            }
-        }
-    }
-
-    // Mass matrix M = Σ Jᵀ·diag(m, I_world)·J + armature, from the body jacobians.
-    scratch.mass.clear();
-    scratch.mass.resize(nr * nr, 0.0);
-    for link in mb.links() {
-        let Some(rb) = bodies.get(link.rigid_body_handle()) else {
-            continue;
-        };
-        let props = &rb.mass_properties().local_mprops;
-        let mass = f64::from(props.mass());
-        let principal = props.principal_inertia();
-        let frame = link.local_to_world().rotation * props.principal_inertia_local_frame;
-        let axes = [frame * Vector::X, frame * Vector::Y, frame * Vector::Z];
-        let mut inertia = [[0.0f64; 3]; 3];
-        for (p, e) in axes.iter().enumerate() {
-            let ip = f64::from(principal[p]);
-            let e = [f64::from(e.x), f64::from(e.y), f64::from(e.z)];
-            for r in 0..3 {
-                for c in 0..3 {
-                    inertia[r][c] += ip * e[r] * e[c];
-                }
-            }
-        }
-        let jac = mb.body_jacobian(link.link_id());
-        if jac.ncols() != ndofs {
-            continue;
-        }
-        for c1 in 0..ndofs {
-            let r1 = scratch.reduced[c1];
-            if r1 == NONE {
-                continue;
-            }
-            let j1: [f64; 6] = std::array::from_fn(|k| f64::from(jac[(k, c1)]));
-            if j1.iter().all(|&x| x == 0.0) {
-                continue;
-            }
-            let mj1 = [
-                mass * j1[0],
-                mass * j1[1],
-                mass * j1[2],
-                inertia[0][0] * j1[3] + inertia[0][1] * j1[4] + inertia[0][2] * j1[5],
-                inertia[1][0] * j1[3] + inertia[1][1] * j1[4] + inertia[1][2] * j1[5],
-                inertia[2][0] * j1[3] + inertia[2][1] * j1[4] + inertia[2][2] * j1[5],
-            ];
-            for c2 in 0..ndofs {
-                let r2 = scratch.reduced[c2];
-                if r2 == NONE {
-                    continue;
-                }
-                let mut s = 0.0;
-                for (k, m) in mj1.iter().enumerate() {
-                    s += m * f64::from(jac[(k, c2)]);
-                }
-                scratch.mass[r1 * nr + r2] += s;
-            }
-        }
-    }
-    for g in 0..ndofs {
-        let r = scratch.reduced[g];
-        if r != NONE {
-            scratch.mass[r * nr + r] += mb.armature().get(g).map_or(0.0, |&a| f64::from(a));
-        }
-    }
-    // Before a body's first step rapier has not computed its mass properties yet (they are
-    // zero): the prediction is then skipped for this step.
-    let mass_ok = cholesky(&mut scratch.mass, nr);
-    if !mass_ok {
-        counters.fallbacks += 1;
-    }
-
-    // The attached DOFs: state, and the velocity change from other forces.
-    scratch.work.clear();
-    scratch.dofs.clear();
-    for &ai in &scratch.group {
-        let att = &attachments[ai];
-        let unknown = || RapierAdapterError::UnknownHandle {
-            name: att.name.clone(),
-            handle: att.handle,
-        };
-        let child = RigidBodyHandle(att.handle.0);
-        let link = mb
-            .links()
-            .find(|l| l.rigid_body_handle() == child)
-            .ok_or_else(unknown)?;
-        let axis_index = att.axis as usize;
-        let locked = link.joint().data.locked_axes.bits();
-        let (count, free) = free_angular(locked);
-        let local = match free {
-            Some((a, local)) if count == 1 && a == axis_index => local,
-            _ if count != 1 => {
-                return Err(RapierAdapterError::NotRevolute {
-                    name: att.name.clone(),
-                    handle: att.handle,
-                    count,
-                })
-            }
-            _ => {
-                return Err(RapierAdapterError::NotFreeAngular {
-                    name: att.name.clone(),
-                    handle: att.handle,
-                    axis: att.axis,
-                })
-            }
-        };
-        let reduced = scratch.reduced[link.assembly_id() + local];
-        if reduced == NONE {
-            return Err(RapierAdapterError::Kinematic {
-                name: att.name.clone(),
-                handle: att.handle,
-            });
-        }
-        let parent = link.parent_id().and_then(|p| mb.link(p)).ok_or_else(|| {
-            RapierAdapterError::RootLink {
-                name: att.name.clone(),
-                handle: att.handle,
-            }
-        })?;
-        let rotation = parent.local_to_world().rotation * link.joint().data.local_frame1.rotation;
-        let angle = f64::from(link.joint().coords()[axis_index]);
-        let velocity = f64::from(mb.joint_velocity(link)[local]);
-        scratch.dofs.push(DofInput {
-            angle_rad: angle,
-            velocity_rad_s: velocity,
-            other_dv_rad_s: att.other_forces.estimate(velocity, dt),
-        });
-        scratch.work.push(Work {
-            attachment: ai,
-            reduced,
-            child,
-            parent: parent.rigid_body_handle(),
-            axis_world: rotation * unit_axis(axis_index - 3),
-        });
-    }
-
-    // W = the attached block of M⁻¹.
-    let na = scratch.work.len();
-    scratch.w.clear();
-    scratch.w.resize(na * na, 0.0);
-    scratch.column.resize(nr, 0.0);
-    for (b, wb) in scratch.work.iter().enumerate() {
-        if !mass_ok {
-            break;
-        }
-        scratch.column.fill(0.0);
-        scratch.column[wb.reduced] = 1.0;
-        cholesky_solve(&scratch.mass, nr, &mut scratch.column);
-        for (a, wa) in scratch.work.iter().enumerate() {
-            scratch.w[a * na + b] = scratch.column[wa.reduced];
-        }
-    }
-
-    // A nearly singular mass matrix can factor and still overflow its inverse: no prediction.
-    let w_finite = scratch.w.iter().all(|x| x.is_finite());
-    if mass_ok && !w_finite {
-        counters.fallbacks += 1;
-    }
-    let mass_ok = mass_ok && w_finite;
-
-    // The coupled step (sea_joint::coupling): the prediction, then the joints along it.
-    scratch.out.clear();
-    scratch.out.resize(na, DofOutput::default());
-    scratch.coupler.set_coupling(coupling);
-    let spec = StepSpec { dt_s: dt, substeps };
-    let mut slots = GroupSlots {
-        attachments,
-        work: &scratch.work,
-    };
-    let report = scratch
-        .coupler
-        .step(
-            spec,
-            &mut slots,
-            &scratch.dofs,
-            mass_ok.then_some(&scratch.w[..]),
-            &mut scratch.out,
-        )
-        .map_err(|e| {
-            let name = |dof: usize| attachments[scratch.work[dof].attachment].name.clone();
-            match e {
-                CouplingError::Step { dof, source } => RapierAdapterError::Step {
-                    name: name(dof),
-                    source,
-                },
-                other => RapierAdapterError::Coupling {
-                    name: name(0),
-                    source: other,
-                },
-            }
-        })?;
-    if report.unconverged() {
-        counters.unconverged += 1;
-    }
-    for ((wk, dof), out) in scratch.work.iter().zip(&scratch.dofs).zip(&scratch.out) {
-        let att = &mut attachments[wk.attachment];
-        att.torque_nm = out.torque_nm;
-        att.load_angle_rad = out.load_angle_rad;
-        att.load_velocity_rad_s = out.load_velocity_rad_s;
-        att.rapier_angle_rad = dof.angle_rad;
-        att.rapier_velocity_rad_s = dof.velocity_rad_s;
-        // Without a mass matrix the own share of the velocity change is unknown: forget the
-        // step rather than count it as a force from elsewhere.
-        att.other_forces
-            .record(dof.velocity_rad_s, dt, mass_ok.then_some(out.own_dv_rad_s));
-    }
-
-    // Put the torques on the links, and remember them to take back next step.
-    for (wk, out) in scratch.work.iter().zip(&scratch.out) {
-        let torque = wk.axis_world * (out.torque_nm as Real);
-        if let Some(rb) = bodies.get_mut(wk.child) {
-            rb.add_torque(torque, true);
-        }
-        if let Some(rb) = bodies.get_mut(wk.parent) {
-            rb.add_torque(-torque, true);
-        }
-        attachments[wk.attachment].applied = Some((wk.child, wk.parent, torque));
-    }
-    Ok(())
 }
