@@ -400,3 +400,61 @@ fn bad_input_is_an_error_naming_the_joint() {
     let e = SingleLinkRig::new(0.01, 1.0, 0.2).expect_err("inertia below m·r²");
     assert!(matches!(e, RapierAdapterError::BadRig { .. }));
 }
+
+#[test]
+fn a_refused_apply_leaves_the_last_torques_in_place() {
+    // Two SEAs on a chain; the second's joint is removed after a step. `apply` must refuse
+    // before it takes back any torque: the first link keeps the torque of the last step
+    // (it used to be taken back before the second attachment was checked).
+    let mut rig = SingleLinkRig::new(J, 1.0, 0.0).expect("rig");
+    rig.world.gravity = Vector::ZERO;
+    let w = &mut rig.world;
+    let tip_body = w.insert_body(
+        RigidBodyBuilder::dynamic().additional_mass_properties(MassProperties::new(
+            Vector::ZERO,
+            1.0,
+            Vector::splat(0.01),
+        )),
+    );
+    let tip = w
+        .multibody_joints
+        .insert(
+            rig.link,
+            tip_body,
+            RevoluteJointBuilder::new(Vector::X),
+            true,
+        )
+        .expect("tip joint");
+    let mut drive = SeaDrive::new();
+    for (name, h) in [("first", rig.joint), ("second", tip)] {
+        let mut sea = SeaJoint::new(williamson1995()).expect("valid");
+        sea.reset(0.0, 0.0, 0.02, 0.0).expect("finite");
+        let id = drive
+            .attach(name, &w.bodies, &mut w.multibody_joints, h, rig.axis, sea)
+            .expect("attach");
+        drive
+            .joint_mut(id)
+            .expect("attached")
+            .set_command(Command::Torque { torque_nm: 0.5 })
+            .expect("finite");
+    }
+    drive
+        .apply(
+            &w.integration_parameters,
+            &mut w.bodies,
+            &mut w.multibody_joints,
+        )
+        .expect("first step");
+    let before = w.bodies[rig.link].user_torque();
+    assert!(before.length() > 0.0, "no torque applied");
+    w.multibody_joints.remove(tip, true);
+    let e = drive
+        .apply(
+            &w.integration_parameters,
+            &mut w.bodies,
+            &mut w.multibody_joints,
+        )
+        .expect_err("removed joint");
+    assert!(error_text(&e).contains("second"), "{e}");
+    assert_eq!(w.bodies[rig.link].user_torque(), before);
+}

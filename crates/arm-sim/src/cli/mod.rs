@@ -110,6 +110,7 @@ fn is_bad_input(e: &anyhow::Error) -> bool {
                         | arm_sim::sim::SimError::UnknownJoint { .. }
                         | arm_sim::sim::SimError::Actuator { .. }
                         | arm_sim::sim::SimError::Contact { .. }
+                        | arm_sim::sim::SimError::World { .. }
                 )
             )
     })

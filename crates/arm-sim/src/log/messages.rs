@@ -83,8 +83,8 @@ pub struct Contacts {
 pub struct Event {
     /// Simulated time, s.
     pub time_s: f64,
-    /// `spring_yield`, `gearbox_overload`, `current_saturation`, `voltage_saturation`,
-    /// `diverged`.
+    /// A monitor of `sea_joint::JointEvents::named` (`spring_yield`, `gearbox_overload`,
+    /// `gearbox_continuous`, `current_saturation`, `voltage_saturation`), or `diverged`.
     pub kind: String,
     /// The joint or surface concerned (empty for the run).
     pub source: String,

@@ -41,6 +41,13 @@ pub enum SimError {
     /// The rapier adapter.
     #[error(transparent)]
     Drive(Box<sea_joint::rapier::RapierAdapterError>),
+    /// The world's gravity or step length (a step given to [`ArmWorld::build`], such as a
+    /// comparison or baseline step, can be out of range even when the scenario's is not).
+    #[error("world: {source}")]
+    World {
+        /// What was wrong.
+        source: crate::contact::ContactError,
+    },
     /// A surface's material.
     #[error("surface `{surface}`: {source}")]
     Contact {

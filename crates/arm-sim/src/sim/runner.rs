@@ -187,7 +187,7 @@ fn run_loop(
         surfaces: world.surfaces.iter().map(|x| x.name.clone()).collect(),
         contact_force_n: vec![Vec::new(); world.surfaces.len()],
     };
-    let mut event_counts = vec![[0u32; 4]; world.joints.len()];
+    let mut event_counts = vec![[0u32; 5]; world.joints.len()];
     let mut forces = Vec::with_capacity(world.surfaces.len());
     let mut impact_speed: Vec<Option<f64>> = vec![None; world.surfaces.len()];
     let mut diverged_at = None;
@@ -366,7 +366,7 @@ fn write_step(
     t: f64,
     forces: &[f64],
     commands: &[Option<Command>],
-    event_counts: &mut [[u32; 4]],
+    event_counts: &mut [[u32; 5]],
     tf_every: u64,
 ) -> Result<(), SimError> {
     let mut states = Vec::with_capacity(world.joints.len());
@@ -395,37 +395,25 @@ fn write_step(
             sensed_torque_nm: tel.sensed_torque_nm,
             motor_torque_command_nm: tel.motor_torque_command_nm,
         });
-        let e = sea.events();
-        let now = [
-            e.spring_yield.count,
-            e.gearbox_overload.count,
-            e.current_saturation.count,
-            e.voltage_saturation.count,
-        ];
-        let kinds = [
-            "spring_yield",
-            "gearbox_overload",
-            "current_saturation",
-            "voltage_saturation",
-        ];
-        let ratios = [
-            e.spring_yield.peak_ratio,
-            e.gearbox_overload.peak_ratio,
-            0.0,
-            0.0,
-        ];
-        for i in 0..4 {
-            if now[i] > event_counts[k][i] {
+        // Every monitor (`gearbox_continuous` was left out before). The saturations are flags
+        // whose peak ratio is a sentinel, so they report their episode, the others the ratio.
+        for (i, (kind, m)) in sea.events().named().into_iter().enumerate() {
+            if m.count > event_counts[k][i] {
+                let detail = if kind.ends_with("_saturation") {
+                    format!("episode {}", m.count)
+                } else {
+                    format!("peak ratio {:.3}", m.peak_ratio)
+                };
                 let ev = Event {
                     time_s: t,
-                    kind: kinds[i].into(),
+                    kind: kind.into(),
                     source: j.name.clone(),
-                    detail: format!("peak ratio {:.3}", ratios[i]),
+                    detail,
                 };
                 log.write(Topic::Events, step, &ev)?;
             }
+            event_counts[k][i] = m.count;
         }
-        event_counts[k] = now;
     }
     log.write(
         Topic::Joints,

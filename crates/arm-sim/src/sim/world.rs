@@ -355,11 +355,8 @@ impl ArmWorld {
             });
         }
 
-        let mut physics =
-            ContactWorld::new(s.world.gravity_m_s2, dt_s).map_err(|source| SimError::Contact {
-                surface: "(world)".to_string(),
-                source,
-            })?;
+        let mut physics = ContactWorld::new(s.world.gravity_m_s2, dt_s)
+            .map_err(|source| SimError::World { source })?;
         physics.integration_parameters.num_solver_iterations = s.world.substeps;
         physics.bodies = bodies;
         physics.colliders = colliders;

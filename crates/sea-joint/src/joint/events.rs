@@ -71,6 +71,20 @@ pub struct JointEvents {
     pub voltage_saturation: LimitMonitor,
 }
 
+impl JointEvents {
+    /// Every monitor with its field name, in declaration order: what logs and bindings iterate
+    /// over, so none is left out and a new one is added in one place.
+    pub fn named(&self) -> [(&'static str, &LimitMonitor); 5] {
+        [
+            ("spring_yield", &self.spring_yield),
+            ("gearbox_overload", &self.gearbox_overload),
+            ("gearbox_continuous", &self.gearbox_continuous),
+            ("current_saturation", &self.current_saturation),
+            ("voltage_saturation", &self.voltage_saturation),
+        ]
+    }
+}
+
 /// Running statistics of a joint.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct JointStats {

@@ -343,13 +343,17 @@ impl SeaDrive {
     }
 
     /// Advances every SEA by `params.dt` and sets the torques rapier will apply over the coming
-    /// `PhysicsPipeline::step` (call it right before). Resets the user torques of the driven
-    /// bodies first. Allocates nothing once its buffers have grown to the largest multibody.
+    /// `PhysicsPipeline::step` (call it right before). It first takes back the torques it put
+    /// on the driven bodies at the last step, and only those: other torques on the same bodies
+    /// (contacts, the user's) are left alone. Allocates nothing once its buffers have grown to
+    /// the largest multibody.
     ///
     /// The velocity change due to forces other than the drives' is taken from the previous step;
     /// after changing a DOF's velocity by hand, call [`SeaDrive::forget_history`].
     ///
-    /// On error the remaining attachments of that step are not advanced.
+    /// On error the remaining attachments of that step are not advanced. An attachment whose
+    /// joint or multibody is gone is found before anything changes: the bodies then keep the
+    /// torques of the last step.
     pub fn apply(
         &mut self,
         params: &IntegrationParameters,
@@ -367,8 +371,9 @@ impl SeaDrive {
             counters,
             scratch,
         } = self;
-        // Check every attachment's multibody, and take back the torques of the last step.
-        for att in attachments.iter_mut() {
+        // Check every attachment's multibody first, so that a refused step leaves every torque
+        // of the last step in place; then take those torques back.
+        for att in attachments.iter() {
             let Some(link_id) = multibody_joints.rigid_body_link(RigidBodyHandle(att.handle.0))
             else {
                 return Err(RapierAdapterError::UnknownHandle {
@@ -393,6 +398,8 @@ impl SeaDrive {
                     handle: att.handle,
                 });
             };
+        }
+        for att in attachments.iter_mut() {
             // Take back last step's torque rather than resetting the bodies' torques: other
             // code (contact forces, the user) may have torques on the same links.
             if let Some((child, parent, torque)) = att.applied.take() {
