@@ -57,6 +57,7 @@ use super::hunt_crossley::{friction_fraction, hunt_crossley_n, ContactLaw};
 use super::implicit::{midpoint_shifts, MAX_POINTS};
 use super::link_mass::LinkInverseMass;
 use super::material::{Material, MaterialKind};
+use super::surfaces::SurfaceEntry;
 use rapier3d::dynamics::{
     IntegrationParameters, MultibodyJointSet, RigidBody, RigidBodyHandle, RigidBodySet,
 };
@@ -105,13 +106,6 @@ pub struct ContactSample {
     pub point_world: [f64; 3],
     /// Unit contact normal, world frame, pointing out of the surface towards the other collider.
     pub normal_world: [f64; 3],
-}
-
-/// A registered surface: its collider and material (shared with [`CompliantHooks`]).
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct SurfaceEntry {
-    pub(crate) collider: ColliderHandle,
-    pub(crate) material: Material,
 }
 
 /// Parry's persistent contact state for one (surface, other) pair, kept across steps so that

@@ -12,7 +12,7 @@
 //! manifolds nobody reads (the project recomputes the geometry at the current poses anyway); the
 //! cost is that rapier emits no collision events for compliant pairs.
 
-use super::compliant::SurfaceEntry;
+use super::surfaces::SurfaceEntry;
 use rapier3d::geometry::{ColliderHandle, SolverFlags};
 use rapier3d::pipeline::{ActiveHooks, PairFilterContext, PhysicsHooks};
 

@@ -33,6 +33,7 @@ mod implicit;
 mod link_mass;
 pub mod material;
 pub mod rigid_force;
+mod surfaces;
 pub mod world;
 
 pub use compliant::{

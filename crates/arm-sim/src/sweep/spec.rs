@@ -239,7 +239,7 @@ pub fn load_sweep(path: &Path) -> Result<LoadedSweep, SweepError> {
                 "empty range: give at least one value",
             ));
         }
-        super::plan::lookup(&scenario_toml, name)
+        super::path::lookup(&scenario_toml, name)
             .map_err(|reason| bad(&format!("grid.\"{name}\""), name.clone(), &reason))?;
     }
     if let Some(r) = &sweep.random {
@@ -248,7 +248,7 @@ pub fn load_sweep(path: &Path) -> Result<LoadedSweep, SweepError> {
         }
         for (name, d) in &r.parameters {
             let field = format!("random.\"{name}\"");
-            super::plan::lookup(&scenario_toml, name)
+            super::path::lookup(&scenario_toml, name)
                 .map_err(|reason| bad(&field, name.clone(), &reason))?;
             if sweep.grid.contains_key(name) {
                 return Err(bad(&field, name.clone(), "is also a grid parameter"));
