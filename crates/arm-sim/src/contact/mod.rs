@@ -21,17 +21,28 @@
 //! - [`material`]: [`Material`], the aluminium and rubber presets and their sources.
 //! - [`hunt_crossley`]: the force laws on their own.
 //! - [`hooks`]: the rapier hook.
-//! - [`compliant`]: the registry and the per-step forces.
+//! - [`compliant`]: the registry and the per-step force pass ([`CompliantContacts`]), which
+//!   orchestrates:
+//!   - `pairs`: the broad phase, rapier's pair filters and parry's manifolds as contact points;
+//!   - `motion`: the bodies' velocities from their displacement over the last step;
+//!   - `held`: the implicit midpoint of a pair on a multibody link (with `implicit`, its solve,
+//!     and `link_mass`, the link's inverse effective masses);
+//!   - `forces`: the force law on the points and the wrenches on both bodies.
+//! - `surfaces`: the registered surfaces, shared by the force pass and the hooks.
 //! - [`rigid_force`]: rapier's rigid contact force on a collider.
 //! - [`world`]: a minimal world stepping both in the right order.
 
 pub mod compliant;
 pub mod error;
+mod forces;
+mod held;
 pub mod hooks;
 pub mod hunt_crossley;
 mod implicit;
 mod link_mass;
 pub mod material;
+mod motion;
+mod pairs;
 pub mod rigid_force;
 mod surfaces;
 pub mod world;
