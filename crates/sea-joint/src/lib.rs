@@ -11,7 +11,7 @@
 //!
 //! - [`SeaJoint`]: the steppable joint; [`Command`] says what it should do.
 //! - [`params`]: what an actuator is (immutable, validated, serde).
-//! - [`preset`]: the thesis's actuator, every number with its section.
+//! - [`mod@preset`]: the thesis's actuator, every number with its section.
 //! - [`coupling`]: the energy-consistent step that couples joints to any engine's articulated
 //!   body (the shifted angle and the implicitly predicted mean velocity).
 //! - [`analysis`]: transfer functions, impedance, passivity, performance limits, spring sizing.
