@@ -9,6 +9,8 @@
 //! - [`plot`]: SVG Bode plots and impedance-plane heat maps.
 //! - [`safety`]: the ISO/TS 15066 body model and injury measures (HIC).
 //! - [`rig`]: the virtual test rig of thesis 5.8 and the chapter 6 experiments (`arm-sim rig`).
+//! - [`summary`]: the metric table that the terminal table, the JSON and a sweep's CSV are made
+//!   from.
 //! - [`table`], [`output`]: readable tables, and files written whole or not at all.
 #![warn(missing_docs)]
 
@@ -24,5 +26,6 @@ pub mod safety;
 pub mod scenario;
 pub mod sim;
 pub mod spring;
+pub mod summary;
 pub mod sweep;
 pub mod table;

@@ -1,19 +1,25 @@
 //! A run log written by `RunLog` reads back with the `mcap` crate: every channel with its schema,
 //! every message on it, timestamps from the step count, and the `run` metadata with its status,
-//! also when the run was aborted.
+//! also when the run was aborted; and the same bytes whether it goes to a file (renamed from
+//! `.partial` when closed) or to memory (`RunLog<Cursor<Vec<u8>>>`, sans-IO).
 //!
 //! Tolerance: none — the log is bytes; counts and stamps must match exactly.
 
 use arm_sim::log::{Event, FrameTransforms, RunLog, RunStatus, Topic, TOPICS};
 use std::collections::BTreeMap;
 
+fn meta() -> BTreeMap<String, String> {
+    BTreeMap::from([("scenario".to_string(), "test".to_string())])
+}
+
 fn write(path: &std::path::Path, status: RunStatus) -> [u64; 5] {
-    let mut log = RunLog::create(
-        path,
-        1e-3,
-        BTreeMap::from([("scenario".to_string(), "test".to_string())]),
-    )
-    .expect("create");
+    let mut log = RunLog::create(path, 1e-3, meta()).expect("create");
+    let counts = fill(&mut log);
+    log.close(status).expect("close");
+    counts
+}
+
+fn fill<W: std::io::Write + std::io::Seek>(log: &mut RunLog<W>) -> [u64; 5] {
     for step in 0..50u64 {
         log.write(
             Topic::Joints,
@@ -33,9 +39,27 @@ fn write(path: &std::path::Path, status: RunStatus) -> [u64; 5] {
             log.write(Topic::Events, step, &ev).expect("w");
         }
     }
-    let counts = log.counts();
-    log.finish(status).expect("finish");
-    counts
+    log.counts()
+}
+
+#[test]
+fn a_log_in_memory_has_the_bytes_of_a_log_on_disk() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("run.mcap");
+    write(&path, RunStatus::Complete);
+    let mut log = RunLog::new(
+        std::io::Cursor::new(Vec::new()),
+        std::path::Path::new("(memory)"),
+        1e-3,
+        meta(),
+    )
+    .expect("new");
+    fill(&mut log);
+    let memory = log
+        .finish(RunStatus::Complete)
+        .expect("finish")
+        .into_inner();
+    assert_eq!(memory, std::fs::read(&path).expect("read"));
 }
 
 #[test]

@@ -7,6 +7,7 @@ use arm_sim::output::{create_dir_all, write_file_atomically};
 use arm_sim::plot::{render_timeseries, Panel, TimePlot, TimeSeries};
 use arm_sim::scenario::load_scenario;
 use arm_sim::sim::{run, ArmWorld, RunOptions, RunResult, Variant};
+use arm_sim::summary::MetricTable;
 use clap::{Args, ValueEnum};
 use std::path::{Path, PathBuf};
 
@@ -49,7 +50,7 @@ pub enum Baseline {
 }
 
 /// What `run` prints and writes.
-#[derive(Debug, serde::Serialize)]
+#[derive(Debug)]
 struct Summary<'a> {
     scenario: &'a str,
     sea: &'a RunResult,
@@ -87,6 +88,7 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
     }
     let mut code = 0;
     let mut summaries = Vec::new();
+    let metrics = MetricTable::standard();
     for (path, scenario) in args.scenarios.iter().zip(&scenarios) {
         let name = &scenario.scenario.name;
         let log_for = |variant: Variant| -> Option<PathBuf> {
@@ -129,11 +131,12 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
             sea,
             baselines: baselines.iter().collect(),
         };
+        let json = summary_json(&summary, &metrics)?;
         if let Some(dir) = &args.out {
-            write_outputs(dir, &summary)?;
+            write_outputs(dir, &summary, &json)?;
         }
         if !args.json {
-            print!("{}", render_table(&summary));
+            print!("{}", render_table(&summary, &metrics));
             println!();
         }
         if !sea.breaches.is_empty() {
@@ -142,7 +145,7 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
             }
             code = EXIT_LIMIT_BREACHED;
         }
-        summaries.push(serde_json::to_value(&summary)?);
+        summaries.push(json);
     }
     if args.json {
         let value = if summaries.len() == 1 {
@@ -155,169 +158,13 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
     Ok(code)
 }
 
-fn fmt_opt(v: Option<f64>, digits: usize) -> String {
-    v.map_or("—".to_string(), |x| format!("{x:.digits$}"))
-}
-
-/// The side-by-side table.
-fn render_table(s: &Summary) -> String {
+/// The side-by-side table, from the metric table.
+fn render_table(s: &Summary, metrics: &MetricTable) -> String {
     let runs: Vec<&RunResult> = std::iter::once(s.sea)
         .chain(s.baselines.iter().copied())
         .collect();
     let mut out = format!("arm-sim run: {}\n", s.scenario);
-    let header: Vec<String> = runs.iter().map(|r| r.variant.label().to_string()).collect();
-    let mut rows: Vec<(String, Vec<String>)> = Vec::new();
-    rows.push((
-        "stable".into(),
-        runs.iter()
-            .map(|r| if r.stable { "yes".into() } else { "NO".into() })
-            .collect(),
-    ));
-    rows.push((
-        "diverged at (s)".into(),
-        runs.iter().map(|r| fmt_opt(r.diverged_at_s, 3)).collect(),
-    ));
-    rows.push((
-        "real-time factor".into(),
-        runs.iter()
-            .map(|r| format!("{:.1}×", r.simulated_s / r.wall_time_s.max(1e-9)))
-            .collect(),
-    ));
-    for (i, c) in s.sea.contacts.iter().enumerate() {
-        let get = |r: &RunResult| r.contacts.get(i).map(|x| x.metrics);
-        let name = format!("{} ({})", c.name, c.material);
-        rows.push((
-            format!("{name}: peak force (N)"),
-            runs.iter()
-                .map(|r| fmt_opt(get(r).map(|m| m.peak_force_n), 1))
-                .collect(),
-        ));
-        rows.push((
-            format!("{name}: impulse (N·s)"),
-            runs.iter()
-                .map(|r| fmt_opt(get(r).map(|m| m.impulse_ns), 3))
-                .collect(),
-        ));
-        rows.push((
-            format!("{name}: bounces"),
-            runs.iter()
-                .map(|r| get(r).map_or("—".into(), |m| m.bounces.to_string()))
-                .collect(),
-        ));
-        rows.push((
-            format!("{name}: settling time (s)"),
-            runs.iter()
-                .map(|r| fmt_opt(get(r).and_then(|m| m.settling_time_s), 3))
-                .collect(),
-        ));
-        rows.push((
-            format!("{name}: oscillation after settling (N)"),
-            runs.iter()
-                .map(|r| fmt_opt(get(r).map(|m| m.oscillation_amplitude_n), 3))
-                .collect(),
-        ));
-        rows.push((
-            format!("{name}: stable"),
-            runs.iter()
-                .map(|r| {
-                    get(r).map_or("—".into(), |m| {
-                        if m.stable {
-                            "yes".into()
-                        } else {
-                            "NO".into()
-                        }
-                    })
-                })
-                .collect(),
-        ));
-    }
-    for (i, c) in s.sea.contacts.iter().enumerate() {
-        if c.injury.is_none() {
-            continue;
-        }
-        let get = |r: &RunResult| r.contacts.get(i).cloned();
-        let name = &c.name;
-        rows.push((
-            format!("{name}: impact speed (m/s)"),
-            runs.iter()
-                .map(|r| fmt_opt(get(r).and_then(|x| x.impact_speed_m_s), 3))
-                .collect(),
-        ));
-        rows.push((
-            format!("{name}: peak / permissible force (ISO/TS 15066)"),
-            runs.iter()
-                .map(|r| {
-                    get(r).and_then(|x| x.injury).map_or("—".into(), |inj| {
-                        let verdict = if inj.within_limits { "within" } else { "OVER" };
-                        match inj.applicable_limit_n {
-                            Some(l) => format!("{:.2} of {l} N, {verdict}", inj.peak_force_ratio),
-                            None => format!("no contact permitted, {verdict}"),
-                        }
-                    })
-                })
-                .collect(),
-        ));
-        rows.push((
-            format!("{name}: transferred energy (J)"),
-            runs.iter()
-                .map(|r| {
-                    fmt_opt(
-                        get(r)
-                            .and_then(|x| x.injury)
-                            .map(|i| i.transferred_energy_j),
-                        3,
-                    )
-                })
-                .collect(),
-        ));
-        if c.injury.as_ref().is_some_and(|i| i.hic15.is_some()) {
-            rows.push((
-                format!("{name}: HIC15"),
-                runs.iter()
-                    .map(|r| fmt_opt(get(r).and_then(|x| x.injury).and_then(|i| i.hic15), 2))
-                    .collect(),
-            ));
-        }
-    }
-    for (i, j) in s.sea.joints.iter().enumerate() {
-        let get = |r: &RunResult| r.joints.get(i).cloned();
-        rows.push((
-            format!("{}: peak gearbox torque (N·m)", j.name),
-            runs.iter()
-                .map(|r| fmt_opt(get(r).map(|m| m.peak_gearbox_torque_nm), 3))
-                .collect(),
-        ));
-        rows.push((
-            format!("{}: gearbox / rating", j.name),
-            runs.iter()
-                .map(|r| fmt_opt(get(r).map(|m| m.gearbox_rating_ratio), 2))
-                .collect(),
-        ));
-        rows.push((
-            format!("{}: spring twist / yield", j.name),
-            runs.iter()
-                .map(|r| fmt_opt(get(r).map(|m| m.yield_ratio), 2))
-                .collect(),
-        ));
-    }
-    let w0 = rows
-        .iter()
-        .map(|r| r.0.chars().count())
-        .max()
-        .unwrap_or(10)
-        .max(10);
-    out.push_str(&format!("{:w0$}", ""));
-    for h in &header {
-        out.push_str(&format!(" {h:>15}"));
-    }
-    out.push('\n');
-    for (name, vals) in rows {
-        out.push_str(&format!("{name:w0$}"));
-        for v in vals {
-            out.push_str(&format!(" {v:>15}"));
-        }
-        out.push('\n');
-    }
+    out.push_str(&metrics.render(&runs));
     for r in &runs {
         for b in &r.breaches {
             out.push_str(&format!("{}: limit breached: {b}\n", r.variant.label()));
@@ -327,6 +174,19 @@ fn render_table(s: &Summary) -> String {
         }
     }
     out
+}
+
+/// The summary as JSON, every run with the metric table's metrics.
+fn summary_json(s: &Summary, metrics: &MetricTable) -> anyhow::Result<serde_json::Value> {
+    Ok(serde_json::json!({
+        "scenario": s.scenario,
+        "sea": metrics.json(s.sea)?,
+        "baselines": s
+            .baselines
+            .iter()
+            .map(|b| metrics.json(b))
+            .collect::<Result<Vec<_>, _>>()?,
+    }))
 }
 
 fn plot(r: &RunResult, name: &str) -> anyhow::Result<String> {
@@ -362,7 +222,7 @@ fn plot(r: &RunResult, name: &str) -> anyhow::Result<String> {
     Ok(render_timeseries(&plot)?)
 }
 
-fn write_outputs(dir: &Path, s: &Summary) -> anyhow::Result<()> {
+fn write_outputs(dir: &Path, s: &Summary, json: &serde_json::Value) -> anyhow::Result<()> {
     // Render everything first, then write: nothing half-written.
     let mut files = vec![(
         dir.join(format!("{}_sea.svg", s.scenario)),
@@ -376,7 +236,7 @@ fn write_outputs(dir: &Path, s: &Summary) -> anyhow::Result<()> {
     }
     files.push((
         dir.join(format!("{}.json", s.scenario)),
-        serde_json::to_vec_pretty(s)?,
+        serde_json::to_vec_pretty(json)?,
     ));
     create_dir_all(dir)?;
     for (path, bytes) in files {

@@ -1,10 +1,13 @@
 //! The MCAP writer of a run: channels, timestamps from the step count, finish-or-mark-aborted.
+//! Sans-IO in the `mcap` crate's way: [`RunLog`] writes to any `Write + Seek` (a `Vec` in a
+//! `Cursor` for tests and embedding); [`RunLog::create`] puts it in a
+//! [`PartialFile`](crate::output::PartialFile) that [`RunLog::close`] renames into place.
 
 use super::messages::*;
+use crate::output::{PartialFile, WriteError};
 use serde::Serialize;
 use std::collections::BTreeMap;
-use std::fs::File;
-use std::io::BufWriter;
+use std::io::{Seek, Write};
 use std::path::{Path, PathBuf};
 
 /// The topics every run log has, in channel order.
@@ -40,19 +43,28 @@ pub enum RunStatus {
     Aborted(String),
 }
 
-/// An open run log.
-pub struct RunLog {
-    writer: mcap::Writer<BufWriter<File>>,
+impl From<WriteError> for LogError {
+    fn from(e: WriteError) -> Self {
+        LogError::Io {
+            path: e.path,
+            source: e.source,
+        }
+    }
+}
+
+/// An open run log, writing to `W`.
+pub struct RunLog<W: Write + Seek = PartialFile> {
+    writer: mcap::Writer<W>,
     channels: [u16; 5],
     sequence: u32,
     dt_ns: u64,
-    partial_path: PathBuf,
+    /// The file's name, or what stands for it in messages.
     final_path: PathBuf,
     counts: [u64; 5],
     meta: BTreeMap<String, String>,
 }
 
-impl std::fmt::Debug for RunLog {
+impl<W: Write + Seek> std::fmt::Debug for RunLog<W> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("RunLog")
             .field("path", &self.final_path)
@@ -76,7 +88,7 @@ pub enum Topic {
     Tf = 4,
 }
 
-impl RunLog {
+impl RunLog<PartialFile> {
     /// Opens `path.partial` for a run with physics step `dt_s`; `meta` goes into the `run`
     /// metadata record with the final status.
     pub fn create(
@@ -84,27 +96,33 @@ impl RunLog {
         dt_s: f64,
         meta: BTreeMap<String, String>,
     ) -> Result<Self, LogError> {
-        let mut partial = path.as_os_str().to_owned();
-        partial.push(".partial");
-        let partial_path = PathBuf::from(partial);
+        let file = PartialFile::create(path)?;
+        Self::new(file, path, dt_s, meta)
+    }
+
+    /// [`RunLog::finish`], then renames the file to its final name, which it returns.
+    pub fn close(self, status: RunStatus) -> Result<PathBuf, LogError> {
+        Ok(self.finish(status)?.commit()?)
+    }
+}
+
+impl<W: Write + Seek> RunLog<W> {
+    /// Starts a log in `out` for a run with physics step `dt_s`; `name` stands for the output in
+    /// error messages; `meta` goes into the `run` metadata record with the final status.
+    pub fn new(
+        out: W,
+        name: &Path,
+        dt_s: f64,
+        meta: BTreeMap<String, String>,
+    ) -> Result<Self, LogError> {
         let mcap_err = |e: mcap::McapError| LogError::Mcap {
-            path: path.to_path_buf(),
+            path: name.to_path_buf(),
             message: e.to_string(),
         };
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir).map_err(|source| LogError::Io {
-                path: path.to_path_buf(),
-                source,
-            })?;
-        }
-        let file = File::create(&partial_path).map_err(|source| LogError::Io {
-            path: partial_path.clone(),
-            source,
-        })?;
         let mut writer = mcap::WriteOptions::new()
             .profile("")
             .library(concat!("arm-sim ", env!("CARGO_PKG_VERSION")))
-            .create(BufWriter::new(file))
+            .create(out)
             .map_err(mcap_err)?;
         let schemas = [
             ("arm_sim.JointStates", joint_states_schema()),
@@ -127,8 +145,7 @@ impl RunLog {
             channels,
             sequence: 0,
             dt_ns: (dt_s * 1e9).round() as u64,
-            partial_path,
-            final_path: path.to_path_buf(),
+            final_path: name.to_path_buf(),
             counts: [0; 5],
             meta,
         })
@@ -173,8 +190,8 @@ impl RunLog {
         self.counts
     }
 
-    /// Writes the `run` metadata with `status`, closes the file and moves it to its final name.
-    pub fn finish(mut self, status: RunStatus) -> Result<PathBuf, LogError> {
+    /// Writes the `run` metadata with `status`, ends the MCAP file and returns its writer.
+    pub fn finish(mut self, status: RunStatus) -> Result<W, LogError> {
         let path = self.final_path.clone();
         let mcap_err = |e: mcap::McapError| LogError::Mcap {
             path: path.clone(),
@@ -203,11 +220,6 @@ impl RunLog {
             })
             .map_err(mcap_err)?;
         self.writer.finish().map_err(mcap_err)?;
-        drop(self.writer);
-        std::fs::rename(&self.partial_path, &self.final_path).map_err(|source| LogError::Io {
-            path: self.final_path.clone(),
-            source,
-        })?;
-        Ok(self.final_path)
+        Ok(self.writer.into_inner())
     }
 }

@@ -1,10 +1,26 @@
-//! Running a scenario: the rapier world of an arm driven by SEAs ([`world`]), and the loop that
-//! steps it, follows the timeline, measures, logs and checks the limits ([`runner`]).
+//! Running a scenario: the rapier world of an arm driven by SEAs ([`world`]), the core that
+//! steps it one frame at a time and follows the timeline ([`runner`]), and what watches the
+//! frames ([`frame`]): the metrics ([`measure`]), the time series ([`series`]) and the MCAP log
+//! ([`mcap_log`]); the limits are checked on the result ([`limits`], the [`result`]).
+//!
+//! To watch a run yourself, implement [`Observer`] and pass it to [`Runner::run_with`] beside
+//! the others, or loop over [`Runner::advance`].
 
+pub mod frame;
+pub mod limits;
+pub mod mcap_log;
+pub mod measure;
+pub mod result;
 pub mod runner;
+pub mod series;
 pub mod world;
 
-pub use runner::{run, RunOptions, RunResult, RunSeries, SurfaceResult};
+pub use frame::{Frame, Observer};
+pub use mcap_log::LogRecorder;
+pub use measure::Measurements;
+pub use result::{RunResult, RunSeries, SurfaceResult};
+pub use runner::{run, RunOptions, Runner};
+pub use series::SeriesRecorder;
 pub use world::{ArmWorld, Variant};
 
 use std::path::PathBuf;

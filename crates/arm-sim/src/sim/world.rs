@@ -440,20 +440,27 @@ impl ArmWorld {
         Ok(())
     }
 
+    /// The compliant contacts of the last step on the surface whose collider is `collider`.
+    pub fn samples_on(
+        &self,
+        collider: ColliderHandle,
+    ) -> impl Iterator<Item = &crate::contact::ContactSample> + '_ {
+        self.physics
+            .contacts
+            .samples()
+            .iter()
+            .filter(move |c| c.surface == collider)
+    }
+
     /// Normal contact force on each surface this step, N, in scenario order.
     pub fn surface_forces(&self, out: &mut Vec<f64>) {
         out.clear();
         let dt = f64::from(self.physics.integration_parameters.dt);
         for s in &self.surfaces {
             let f = match s.material.kind {
-                MaterialKind::Compliant => self
-                    .physics
-                    .contacts
-                    .samples()
-                    .iter()
-                    .filter(|c| c.surface == s.collider)
-                    .map(|c| c.normal_force_n)
-                    .sum(),
+                MaterialKind::Compliant => {
+                    self.samples_on(s.collider).map(|c| c.normal_force_n).sum()
+                }
                 MaterialKind::Rigid => {
                     crate::contact::rigid_contact_force(&self.physics.narrow_phase, s.collider, dt)
                         .map(|r| r.normal_force_n)

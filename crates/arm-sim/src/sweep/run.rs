@@ -31,9 +31,7 @@ pub struct SweepOutcome {
 
 /// Where an unfinished table is kept: `TABLE.partial`.
 pub fn partial_path(table_path: &Path) -> std::path::PathBuf {
-    let mut name = table_path.as_os_str().to_owned();
-    name.push(".partial");
-    std::path::PathBuf::from(name)
+    crate::output::partial_path(table_path)
 }
 
 /// The parameter names of `sweep`, in row order.
@@ -91,6 +89,7 @@ pub fn run_sweep(
     bar.set_length(todo.len() as u64);
     let appender = Mutex::new(Appender::open(&partial, &head)?);
     let failed = AtomicUsize::new(0);
+    let metrics = crate::summary::MetricTable::standard();
     todo.par_iter()
         .map(|(row, scenario)| {
             let opts = RunOptions {
@@ -105,7 +104,7 @@ pub fn run_sweep(
             if result.is_err() {
                 failed.fetch_add(1, Ordering::Relaxed);
             }
-            let rec = record(row, &result);
+            let rec = record(row, &result, &metrics);
             let written = appender
                 .lock()
                 .map_err(|_| SweepError::Table {

@@ -6,100 +6,34 @@
 use super::plan::{value_text, Row};
 use super::spec::SweepError;
 use crate::sim::RunResult;
+use crate::summary::MetricTable;
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::Path;
 
-/// The fixed result columns, after `id`, `variant` and the parameters.
-pub const RESULT_COLUMNS: [&str; 17] = [
-    "status",
-    "stable",
-    "surface",
-    "region",
-    "impact_speed_m_s",
-    "peak_force_n",
-    "impulse_ns",
-    "bounces",
-    "applicable_limit_n",
-    "peak_force_ratio",
-    "within_limits",
-    "transferred_energy_j",
-    "hic15",
-    "hic36",
-    "peak_gearbox_torque_nm",
-    "gearbox_rating_ratio",
-    "yield_ratio",
-];
-
-/// The header of a sweep's table.
+/// The header of a sweep's table: `id`, `variant`, the parameters, then the result columns of
+/// the metric table ([`MetricTable::columns`]).
 pub fn header(param_names: &[String]) -> Vec<String> {
     let mut h = vec!["id".to_string(), "variant".to_string()];
     h.extend(param_names.iter().cloned());
-    h.extend(RESULT_COLUMNS.iter().map(|c| (*c).to_string()));
+    h.extend(MetricTable::standard().columns().map(str::to_string));
     h
 }
 
-fn num(x: f64) -> String {
-    if x.is_finite() {
-        format!("{x}")
-    } else if x.is_nan() {
-        String::new()
-    } else if x > 0.0 {
-        "inf".to_string()
-    } else {
-        "-inf".to_string()
-    }
-}
-
-fn opt(x: Option<f64>) -> String {
-    x.map(num).unwrap_or_default()
-}
-
-/// The table row of `row`'s run (`Err` text: the run failed, and why).
-pub fn record(row: &Row, result: &Result<RunResult, String>) -> Vec<String> {
+/// The table row of `row`'s run (`Err` text: the run failed, and why, in the first result
+/// column), its results from `metrics`.
+pub fn record(row: &Row, result: &Result<RunResult, String>, metrics: &MetricTable) -> Vec<String> {
     let mut r = vec![row.id.to_string(), row.variant.file_label().to_string()];
     r.extend(row.params.iter().map(|(_, v)| value_text(v)));
     match result {
         Err(e) => {
             r.push(format!("error: {e}"));
-            r.extend(std::iter::repeat_n(String::new(), RESULT_COLUMNS.len() - 1));
+            r.extend(std::iter::repeat_n(
+                String::new(),
+                metrics.columns().count() - 1,
+            ));
         }
-        Ok(res) => {
-            // The surface reported: the first body region, else the first surface.
-            let surf = res
-                .contacts
-                .iter()
-                .find(|c| c.injury.is_some())
-                .or(res.contacts.first());
-            let max = |f: &dyn Fn(&crate::metrics::JointMetrics) -> f64| {
-                res.joints.iter().map(f).fold(0.0f64, f64::max)
-            };
-            r.push(if res.diverged_at_s.is_some() {
-                "diverged".to_string()
-            } else {
-                "ok".to_string()
-            });
-            r.push(res.stable.to_string());
-            r.push(surf.map(|s| s.name.clone()).unwrap_or_default());
-            let inj = surf.and_then(|s| s.injury.as_ref());
-            r.push(inj.map(|i| i.region.clone()).unwrap_or_default());
-            r.push(opt(surf.and_then(|s| s.impact_speed_m_s)));
-            r.push(opt(surf.map(|s| s.metrics.peak_force_n)));
-            r.push(opt(surf.map(|s| s.metrics.impulse_ns)));
-            r.push(
-                surf.map(|s| s.metrics.bounces.to_string())
-                    .unwrap_or_default(),
-            );
-            r.push(opt(inj.and_then(|i| i.applicable_limit_n)));
-            r.push(opt(inj.map(|i| i.peak_force_ratio)));
-            r.push(inj.map(|i| i.within_limits.to_string()).unwrap_or_default());
-            r.push(opt(inj.map(|i| i.transferred_energy_j)));
-            r.push(opt(inj.and_then(|i| i.hic15)));
-            r.push(opt(inj.and_then(|i| i.hic36)));
-            r.push(num(max(&|j| j.peak_gearbox_torque_nm)));
-            r.push(num(max(&|j| j.gearbox_rating_ratio)));
-            r.push(num(max(&|j| j.yield_ratio)));
-        }
+        Ok(res) => r.extend(metrics.csv_cells(res)),
     }
     r
 }

@@ -1,0 +1,102 @@
+//! The metric table is the one place a metric is declared: every key it names is where the run's
+//! JSON has it, and a metric added to the table at run time shows in the terminal table, the
+//! JSON and the sweep CSV with no other edit.
+//!
+//! Tolerance: none — the values are copied, not computed again.
+
+use arm_sim::scenario::load_scenario;
+use arm_sim::sim::{run, RunOptions, RunResult};
+use arm_sim::summary::{Metric, MetricTable, Scope, Shown, Value};
+
+fn short_run() -> RunResult {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/strike_rubber.toml"
+    );
+    let mut sc = load_scenario(path.as_ref()).expect("shipped scenario");
+    sc.scenario.world.duration_s = 1.0;
+    run(&sc, &RunOptions::default()).expect("run")
+}
+
+fn at<'a>(v: &'a serde_json::Value, key: &str) -> Option<&'a serde_json::Value> {
+    key.split('.').try_fold(v, |v, k| v.get(k))
+}
+
+#[test]
+fn every_standard_key_is_where_the_json_has_it() {
+    let r = short_run();
+    let table = MetricTable::standard();
+    let own = serde_json::to_value(&r).expect("serialise");
+    for m in table.metrics() {
+        let Some(key) = m.key else { continue };
+        let object = match m.scope {
+            Scope::Run => Some(&own),
+            Scope::Surface => own["contacts"].get(0),
+            Scope::Joint => own["joints"].get(0),
+        }
+        .expect("the run has a surface and joints");
+        // A body-region key is only there when the surface is one (the pad is not).
+        if key.starts_with("injury.") {
+            assert!(object["injury"].is_null(), "{key}");
+            continue;
+        }
+        assert!(at(object, key).is_some(), "`{key}` is not in the JSON");
+    }
+    // The table adds nothing the result already says: the JSON is the result's own.
+    assert_eq!(table.json(&r).expect("json"), own);
+}
+
+#[test]
+fn a_new_metric_shows_everywhere_without_other_edits() {
+    let r = short_run();
+    let mut table = MetricTable::standard();
+    table.push(Metric {
+        key: Some("peak_spring_twist_mrad"),
+        column: Some("peak_spring_twist_mrad"),
+        label: "peak spring twist",
+        unit: "mrad",
+        digits: 2,
+        scope: Scope::Joint,
+        shown: Shown::Always,
+        read: |r, i| {
+            r.joints
+                .get(i)
+                .map(|j| Value::Number(j.peak_spring_twist_rad * 1e3))
+        },
+    });
+    // The joint the strike twists most.
+    let k = (0..r.joints.len())
+        .max_by(|&a, &b| {
+            r.joints[a]
+                .peak_spring_twist_rad
+                .total_cmp(&r.joints[b].peak_spring_twist_rad)
+        })
+        .expect("joints");
+    let twist = r.joints[k].peak_spring_twist_rad * 1e3;
+    assert!(twist > 0.0);
+
+    let terminal = table.render(&[&r]);
+    let row = format!("{}: peak spring twist (mrad)", r.joints[k].name);
+    let line = terminal
+        .lines()
+        .find(|l| l.starts_with(&row))
+        .unwrap_or_else(|| panic!("no row `{row}` in\n{terminal}"));
+    assert!(line.ends_with(&format!("{twist:.2}")), "{line}");
+
+    let json = table.json(&r).expect("json");
+    assert_eq!(json["joints"][k]["peak_spring_twist_mrad"], twist);
+
+    let columns: Vec<&str> = table.columns().collect();
+    let cells = table.csv_cells(&r);
+    let c = columns
+        .iter()
+        .position(|c| *c == "peak_spring_twist_mrad")
+        .expect("a CSV column");
+    let largest = r
+        .joints
+        .iter()
+        .map(|j| j.peak_spring_twist_rad * 1e3)
+        .fold(0.0f64, f64::max);
+    assert_eq!(cells[c], format!("{largest}"));
+    assert_eq!(cells.len(), columns.len());
+}
