@@ -3,11 +3,10 @@
 //! impedance against K_ff (6.5).
 
 use super::{
-    bode_series, linear_assumptions, run_sweeps, sig3, sweep_json, Comparison, Experiment,
-    ExperimentOutput, RigContext, SWEEP_RANGE_RAD_S,
+    bode_plot, bode_series, linear_assumptions, run_sweeps, sig3, simulated_series, sweep_json,
+    Comparison, Experiment, ExperimentOutput, Heading, RigContext, SWEEP_RANGE_RAD_S,
 };
-use crate::plot::{render_bode, BodePlot, BodeSeries, LegendCorner};
-use crate::report::RenderedPlot;
+use crate::plot::{BodeSeries, LegendCorner};
 use crate::rig::sine::Excitation;
 use crate::rig::sweep::log_spaced;
 use crate::rig::thesis::ThesisCh6;
@@ -279,21 +278,13 @@ pub fn closed_loop(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
             sig3(pred_bw)
         ),
     ];
-    let mut fs: Vec<BodeSeries> = runs
-        .iter()
-        .zip(&force)
-        .map(|(r, g)| bode_series(format!("simulation, {}", r.label), &freqs, g.clone()))
-        .collect();
+    let mut fs = simulated_series(runs.iter().map(|r| r.label), &freqs, &force);
     fs.push(bode_series(
         "linear prediction".to_string(),
         &dense,
         pred_force,
     ));
-    let mut zs: Vec<BodeSeries> = runs
-        .iter()
-        .zip(&imp)
-        .map(|(r, z)| bode_series(format!("simulation, {}", r.label), &freqs, z.clone()))
-        .collect();
+    let mut zs = simulated_series(runs.iter().map(|r| r.label), &freqs, &imp);
     zs.push(bode_series(
         "linear prediction".to_string(),
         &dense,
@@ -305,25 +296,20 @@ pub fn closed_loop(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         open_imp,
     ));
     let plots = vec![
-        RenderedPlot {
-            file_name: "closed_loop_force_bode.svg".to_string(),
-            svg: render_bode(&BodePlot {
-                title: "Closed-loop force transfer T_l/T_d, output clamped (6.4, Figs 6-6, 6-7)"
-                    .to_string(),
-                magnitude_label: "|T_l/T_d|".to_string(),
-                series: fs,
-                legend: LegendCorner::LowerLeft,
-            })?,
-        },
-        RenderedPlot {
-            file_name: "closed_loop_impedance_bode.svg".to_string(),
-            svg: render_bode(&BodePlot {
-                title: "Closed-loop impedance T_l/θ_l (6.4, Fig 6-8)".to_string(),
-                magnitude_label: "|Z| re 1 N·m/rad".to_string(),
-                series: zs,
-                legend: LegendCorner::LowerRight,
-            })?,
-        },
+        bode_plot(
+            "closed_loop_force_bode.svg",
+            "Closed-loop force transfer T_l/T_d, output clamped (6.4, Figs 6-6, 6-7)",
+            "|T_l/T_d|",
+            fs,
+            LegendCorner::LowerLeft,
+        )?,
+        bode_plot(
+            "closed_loop_impedance_bode.svg",
+            "Closed-loop impedance T_l/θ_l (6.4, Fig 6-8)",
+            "|Z| re 1 N·m/rad",
+            zs,
+            LegendCorner::LowerRight,
+        )?,
     ];
     let data = json!({
         "runs": runs.iter().zip(force.iter().zip(&imp)).map(|(r, (g, z))| json!({
@@ -338,25 +324,20 @@ pub fn closed_loop(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         "predicted_force_bandwidth_rad_s": pred_bw,
         "model_poles": poles.iter().map(|p| [p.re, p.im]).collect::<Vec<_>>(),
     });
-    Ok(ExperimentOutput {
+    let heading = Heading {
         experiment: Experiment::ClosedLoop,
         title: "Closed torque loop: force transfer and impedance".to_string(),
         section: thesis.section.clone(),
         method: format!(
             "Torque loop closed with the actuator's gains. Force: output clamped, desired torque \
-             bias + A·sin(ωt), A = min(2·target, target/|G_cl,lin(ω)|), target {TARGET_NM} N·m \
-             ({BIASED_TARGET_NM} N·m on the {BIAS_NM} N·m bias). Impedance: desired torque \
-             held at the bias while the position motor moves the output by \
-             min({MOTION_MAX_RAD} rad, target/|Z_cl,lin(ω)|). Runs: backlash as given, backlash \
-             0, and backlash as given with the bias. {n} frequencies, {lo}–{hi} rad/s."
+         bias + A·sin(ωt), A = min(2·target, target/|G_cl,lin(ω)|), target {TARGET_NM} N·m \
+         ({BIASED_TARGET_NM} N·m on the {BIAS_NM} N·m bias). Impedance: desired torque \
+         held at the bias while the position motor moves the output by \
+         min({MOTION_MAX_RAD} rad, target/|Z_cl,lin(ω)|). Runs: backlash as given, backlash \
+         0, and backlash as given with the bias. {n} frequencies, {lo}–{hi} rad/s."
         ),
-        comparisons,
-        findings,
-        data,
-        plot_files: Vec::new(),
-        wall_time_s: 0.0,
-        plots,
-    })
+    };
+    Ok(heading.output(comparisons, findings, data, plots))
 }
 
 /// `kff`.
@@ -464,15 +445,13 @@ pub fn kff(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
             dense.iter().map(|&w| m.impedance_closed_loop(w)).collect(),
         ));
     }
-    let plots = vec![RenderedPlot {
-        file_name: "kff_impedance_bode.svg".to_string(),
-        svg: render_bode(&BodePlot {
-            title: "Closed-loop impedance against K_ff (6.5, Fig 6-9)".to_string(),
-            magnitude_label: "|Z| re 1 N·m/rad".to_string(),
-            series: zs,
-            legend: LegendCorner::LowerRight,
-        })?,
-    }];
+    let plots = vec![bode_plot(
+        "kff_impedance_bode.svg",
+        "Closed-loop impedance against K_ff (6.5, Fig 6-9)",
+        "|Z| re 1 N·m/rad",
+        zs,
+        LegendCorner::LowerRight,
+    )?];
     let data = json!({
         "cases": cases.iter().zip(&imp).map(|(c, z)| json!({
             "variant": c.0, "kff": c.1, "impedance": sweep_json(&freqs, z),
@@ -483,22 +462,17 @@ pub fn kff(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         "monotone_as_given": monotone(given),
         "monotone_linear": monotone(linear),
     });
-    Ok(ExperimentOutput {
+    let heading = Heading {
         experiment: Experiment::Kff,
         title: "Closed-loop impedance against K_ff".to_string(),
         section: thesis.section.clone(),
         method: format!(
             "Desired torque 0 with the loop closed; the position motor moves the output by \
-             min({MOTION_MAX_RAD} rad, {TARGET_NM} N·m/|Z_cl,lin(ω)|); K_ff in {:?}, the rest \
-             of the actuator as given, and again under the linear assumptions. {n} frequencies, \
-             {lo}–{hi} rad/s.",
+         min({MOTION_MAX_RAD} rad, {TARGET_NM} N·m/|Z_cl,lin(ω)|); K_ff in {:?}, the rest \
+         of the actuator as given, and again under the linear assumptions. {n} frequencies, \
+         {lo}–{hi} rad/s.",
             thesis.values
         ),
-        comparisons,
-        findings,
-        data,
-        plot_files: Vec::new(),
-        wall_time_s: 0.0,
-        plots,
-    })
+    };
+    Ok(heading.output(comparisons, findings, data, plots))
 }

@@ -3,7 +3,7 @@
 //! contact), torque tracking while the output shaft is moved (Fig 6-13), and a 10 s hold that
 //! checks the contact oscillation does not grow.
 
-use super::{sig3, Comparison, Experiment, ExperimentOutput, RigContext};
+use super::{sig3, Comparison, Experiment, ExperimentOutput, Heading, RigContext};
 use crate::contact::Material;
 use crate::model::ArmModel;
 use crate::plot::{render_timeseries, Panel, TimePlot, TimeSeries};
@@ -448,82 +448,65 @@ pub fn contact(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         sig3(SQUARE_LEVELS_NM.1 / 0.11)
     )];
 
-    let every = (traces[0].0.time_s.len() / PLOT_POINTS).max(1);
-    let ts = |label: &str, v: &[f64]| TimeSeries {
-        label: label.to_string(),
-        values: decimate(v, every),
-    };
-    let square_plot = TimePlot {
-        title: "Square-wave torque command in contact (6.6, Fig 6-11)".to_string(),
-        time_s: decimate(&traces[0].0.time_s, every),
-        panels: vec![
-            Panel {
-                y_label: "output torque, N·m".to_string(),
+    let square_plot = decimated_plot(
+        "Square-wave torque command in contact (6.6, Fig 6-11)".to_string(),
+        &traces[0].0.time_s,
+        &[
+            (
+                "output torque, N·m",
                 // Desired last, so each surface keeps its colour in every panel.
-                series: vec![
-                    ts("aluminium", &traces[0].0.torque_nm),
-                    ts("rubber", &traces[1].0.torque_nm),
-                    ts("desired", &traces[0].0.desired_nm),
+                &[
+                    ("aluminium", &traces[0].0.torque_nm),
+                    ("rubber", &traces[1].0.torque_nm),
+                    ("desired", &traces[0].0.desired_nm),
                 ],
-            },
-            Panel {
-                y_label: "contact force, N".to_string(),
-                series: vec![
-                    ts("aluminium", &traces[0].0.contact_force_n),
-                    ts("rubber", &traces[1].0.contact_force_n),
+            ),
+            (
+                "contact force, N",
+                &[
+                    ("aluminium", &traces[0].0.contact_force_n),
+                    ("rubber", &traces[1].0.contact_force_n),
                 ],
-            },
+            ),
         ],
-    };
-    let every_s = (traces[2].0.time_s.len() / PLOT_POINTS).max(1);
-    let ts_s = |label: &str, v: &[f64]| TimeSeries {
-        label: label.to_string(),
-        values: decimate(v, every_s),
-    };
-    let sine_plot = TimePlot {
-        title: "Sine torque command in contact (Fig 6-12), and with the shaft moving (Fig 6-13)"
+    );
+    let sine_plot = decimated_plot(
+        "Sine torque command in contact (Fig 6-12), and with the shaft moving (Fig 6-13)"
             .to_string(),
-        time_s: decimate(&traces[2].0.time_s, every_s),
-        panels: vec![
-            Panel {
-                y_label: "output torque in contact, N·m".to_string(),
-                series: vec![
-                    ts_s("aluminium", &traces[2].0.torque_nm),
-                    ts_s("rubber", &traces[3].0.torque_nm),
-                    ts_s("desired", &traces[2].0.desired_nm),
+        &traces[2].0.time_s,
+        &[
+            (
+                "output torque in contact, N·m",
+                &[
+                    ("aluminium", &traces[2].0.torque_nm),
+                    ("rubber", &traces[3].0.torque_nm),
+                    ("desired", &traces[2].0.desired_nm),
                 ],
-            },
-            Panel {
-                y_label: "shaft moving: torque, N·m".to_string(),
-                series: vec![
-                    ts_s("output", &traces[6].0.torque_nm),
-                    ts_s("desired", &traces[6].0.desired_nm),
+            ),
+            (
+                "shaft moving: torque, N·m",
+                &[
+                    ("output", &traces[6].0.torque_nm),
+                    ("desired", &traces[6].0.desired_nm),
                 ],
-            },
-            Panel {
-                y_label: "shaft angle, rad".to_string(),
-                series: vec![ts_s("output angle", &traces[6].0.angle_rad)],
-            },
+            ),
+            (
+                "shaft angle, rad",
+                &[("output angle", &traces[6].0.angle_rad)],
+            ),
         ],
-    };
-    let every_h = (traces[4].0.time_s.len() / PLOT_POINTS).max(1);
-    let hold_plot = TimePlot {
-        title: format!("{} N·m held in contact for {} s: no growth", HOLD.0, HOLD.1),
-        time_s: decimate(&traces[4].0.time_s, every_h),
-        panels: vec![Panel {
-            y_label: "output torque, N·m".to_string(),
-            series: vec![
-                TimeSeries {
-                    label: "aluminium".to_string(),
-                    values: decimate(&traces[4].0.torque_nm, every_h),
-                },
-                TimeSeries {
-                    label: "rubber".to_string(),
-                    values: decimate(&traces[5].0.torque_nm, every_h),
-                },
+    );
+    let hold_plot = decimated_plot(
+        format!("{} N·m held in contact for {} s: no growth", HOLD.0, HOLD.1),
+        &traces[4].0.time_s,
+        &[(
+            "output torque, N·m",
+            &[
+                ("aluminium", &traces[4].0.torque_nm),
+                ("rubber", &traces[5].0.torque_nm),
             ],
-        }],
-    };
+        )],
+    );
     let plots = vec![
         RenderedPlot {
             file_name: "contact_square.svg".to_string(),
@@ -549,16 +532,16 @@ pub fn contact(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         })).collect::<Vec<_>>(),
         "moving_shaft": {"amplitude_ratio": moving.0, "phase_deg": moving.1, "rms_error": moving.2},
     });
-    Ok(ExperimentOutput {
+    let heading = Heading {
         experiment: Experiment::Contact,
         title: "Torque control in contact with aluminium and rubber".to_string(),
         section: thesis.section.clone(),
         method: format!(
             "The lever's steel pad (r = 0.11 m) rests on a plate at angle 0. Square wave \
-             {}↔{} N·m, half period {} s; sine {} ± {} N·m at {} Hz; a {} N·m hold for {} s; \
-             and, with the plate removed and the position motor moving the shaft, a {amp} N·m \
-             sine at {hz} Hz. Rig step {} ms. Rise time 10–90 %; damping ratio from the mean \
-             overshoot of the rising edges.",
+         {}↔{} N·m, half period {} s; sine {} ± {} N·m at {} Hz; a {} N·m hold for {} s; \
+         and, with the plate removed and the position motor moving the shaft, a {amp} N·m \
+         sine at {hz} Hz. Rig step {} ms. Rise time 10–90 %; damping ratio from the mean \
+         overshoot of the rising edges.",
             SQUARE_LEVELS_NM.0,
             SQUARE_LEVELS_NM.1,
             SQUARE_HALF_PERIOD_S,
@@ -569,13 +552,38 @@ pub fn contact(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
             HOLD.1,
             CONTACT_DT_S * 1e3
         ),
-        comparisons,
-        findings,
-        data,
-        plot_files: Vec::new(),
-        wall_time_s: 0.0,
-        plots,
-    })
+    };
+    Ok(heading.output(comparisons, findings, data, plots))
+}
+
+/// A series' label and its values.
+type LabelledSeries<'a> = (&'a str, &'a Vec<f64>);
+
+/// The panels' series against `time_s`, each panel a y label and its (label, values) series,
+/// all decimated to about [`PLOT_POINTS`] points.
+fn decimated_plot(
+    title: String,
+    time_s: &[f64],
+    panels: &[(&str, &[LabelledSeries<'_>])],
+) -> TimePlot {
+    let every = (time_s.len() / PLOT_POINTS).max(1);
+    TimePlot {
+        title,
+        time_s: decimate(time_s, every),
+        panels: panels
+            .iter()
+            .map(|(y_label, series)| Panel {
+                y_label: (*y_label).to_string(),
+                series: series
+                    .iter()
+                    .map(|(label, values)| TimeSeries {
+                        label: (*label).to_string(),
+                        values: decimate(values, every),
+                    })
+                    .collect(),
+            })
+            .collect(),
+    }
 }
 
 #[cfg(test)]

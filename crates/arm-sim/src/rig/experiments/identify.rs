@@ -3,11 +3,10 @@
 //! `T_l/θ_l` (motor unpowered, output moved by the position motor, eq 6.3).
 
 use super::{
-    bode_series, peak, run_sweeps, sig3, standard_variants, sweep_json, Comparison, Experiment,
-    ExperimentOutput, RigContext, SWEEP_RANGE_RAD_S,
+    bode_plot, bode_series, peak, run_sweeps, sig3, standard_variants, sweep_json, Comparison,
+    Experiment, ExperimentOutput, Heading, RigContext, SWEEP_RANGE_RAD_S,
 };
-use crate::plot::{render_bode, BodePlot, BodeSeries, LegendCorner};
-use crate::report::RenderedPlot;
+use crate::plot::{BodeSeries, LegendCorner};
 use crate::rig::fit::{fit_second_order, Numerator, SecondOrderFit};
 use crate::rig::sine::Excitation;
 use crate::rig::sweep::log_spaced;
@@ -192,16 +191,13 @@ pub fn identify_force(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         &dense,
         dense.iter().map(|&w| thesis_model.response(w)).collect(),
     ));
-    let bode = BodePlot {
-        title: "Open-loop force transfer T_l/T_m, output clamped (thesis 6.2, Fig 6-1)".to_string(),
-        magnitude_label: "|T_l/T_m|".to_string(),
-        series: plot_series,
-        legend: LegendCorner::LowerLeft,
-    };
-    let plots = vec![RenderedPlot {
-        file_name: "identify_force_bode.svg".to_string(),
-        svg: render_bode(&bode)?,
-    }];
+    let plots = vec![bode_plot(
+        "identify_force_bode.svg",
+        "Open-loop force transfer T_l/T_m, output clamped (thesis 6.2, Fig 6-1)",
+        "|T_l/T_m|",
+        plot_series,
+        LegendCorner::LowerLeft,
+    )?];
     let data = json!({
         "variants": variants.iter().zip(&responses).zip(&fits).map(|((v, g), f)| json!({
             "label": v.label,
@@ -213,26 +209,21 @@ pub fn identify_force(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         "model_damping_ratio": zeta_model,
         "thesis": fit_json(&thesis.as_fit()),
     });
-    Ok(ExperimentOutput {
+    let heading = Heading {
         experiment: Experiment::IdentifyForce,
         title: "Open-loop force transfer, output clamped".to_string(),
         section: thesis.section.clone(),
         method: format!(
             "Output clamped (joint limits [0, 0]). Open-loop motor torque (Command::MotorTorque) \
-             A·sin(ωt) at {n} frequencies from {lo} to {hi} rad/s, A = min({FORCE_AMPLITUDE_MAX_NM}, \
-             {OUTPUT_TORQUE_TARGET_NM}/|G_lin(ω)|) N·m so the output torque stays near \
-             {OUTPUT_TORQUE_TARGET_NM} N·m; each frequency settles ≥ 1.5 s and 3 periods, then \
-             whole periods (≥ 1 s, ≥ 4) are Fourier-analysed at ω. T_m is the commanded motor \
-             torque at the joint (the thesis's input was motor current). Fit: \
-             c/(s² + a₁s + a₀) by Sanathanan–Koerner iteration on the relative error."
+         A·sin(ωt) at {n} frequencies from {lo} to {hi} rad/s, A = min({FORCE_AMPLITUDE_MAX_NM}, \
+         {OUTPUT_TORQUE_TARGET_NM}/|G_lin(ω)|) N·m so the output torque stays near \
+         {OUTPUT_TORQUE_TARGET_NM} N·m; each frequency settles ≥ 1.5 s and 3 periods, then \
+         whole periods (≥ 1 s, ≥ 4) are Fourier-analysed at ω. T_m is the commanded motor \
+         torque at the joint (the thesis's input was motor current). Fit: \
+         c/(s² + a₁s + a₀) by Sanathanan–Koerner iteration on the relative error."
         ),
-        comparisons,
-        findings,
-        data,
-        plot_files: Vec::new(),
-        wall_time_s: 0.0,
-        plots,
-    })
+    };
+    Ok(heading.output(comparisons, findings, data, plots))
 }
 
 /// `identify-impedance`.
@@ -348,16 +339,13 @@ pub fn identify_impedance(ctx: &RigContext) -> Result<ExperimentOutput, RigError
         &dense,
         dense.iter().map(|&w| thesis.as_fit().response(w)).collect(),
     ));
-    let bode = BodePlot {
-        title: "Open-loop impedance T_l/θ_l, motor unpowered (thesis 6.2, Fig 6-2)".to_string(),
-        magnitude_label: "|Z| re 1 N·m/rad".to_string(),
-        series: plot_series,
-        legend: LegendCorner::LowerRight,
-    };
-    let plots = vec![RenderedPlot {
-        file_name: "identify_impedance_bode.svg".to_string(),
-        svg: render_bode(&bode)?,
-    }];
+    let plots = vec![bode_plot(
+        "identify_impedance_bode.svg",
+        "Open-loop impedance T_l/θ_l, motor unpowered (thesis 6.2, Fig 6-2)",
+        "|Z| re 1 N·m/rad",
+        plot_series,
+        LegendCorner::LowerRight,
+    )?];
     let data = json!({
         "variants": variants.iter().zip(&responses).zip(&fits).map(|((v, z), (f, fd))| json!({
             "label": v.label,
@@ -368,22 +356,17 @@ pub fn identify_impedance(ctx: &RigContext) -> Result<ExperimentOutput, RigError
         "model_natural_frequency_rad_s": wn_model,
         "thesis": fit_json(&thesis.as_fit()),
     });
-    Ok(ExperimentOutput {
+    let heading = Heading {
         experiment: Experiment::IdentifyImpedance,
         title: "Open-loop impedance, motor unpowered".to_string(),
         section: thesis.section.clone(),
         method: format!(
             "Motor unpowered (Command::Off). The position motor (rapier's implicit joint motor, \
-             5000 N·m/rad, 5 N·m·s/rad) moves the output by a·sin(ωt) at {n} frequencies from \
-             {lo} to {hi} rad/s, a = min({MOTION_AMPLITUDE_MAX_RAD} rad, \
-             {OUTPUT_TORQUE_TARGET_NM} N·m/|Z_lin(ω)|); Z = T_l/θ_l from the measured angle. \
-             Fits: the thesis's −c·s²/(s² + a₁s + a₀), and (c·s² + d·s)/(s² + a₁s + a₀)."
+         5000 N·m/rad, 5 N·m·s/rad) moves the output by a·sin(ωt) at {n} frequencies from \
+         {lo} to {hi} rad/s, a = min({MOTION_AMPLITUDE_MAX_RAD} rad, \
+         {OUTPUT_TORQUE_TARGET_NM} N·m/|Z_lin(ω)|); Z = T_l/θ_l from the measured angle. \
+         Fits: the thesis's −c·s²/(s² + a₁s + a₀), and (c·s² + d·s)/(s² + a₁s + a₀)."
         ),
-        comparisons,
-        findings,
-        data,
-        plot_files: Vec::new(),
-        wall_time_s: 0.0,
-        plots,
-    })
+    };
+    Ok(heading.output(comparisons, findings, data, plots))
 }

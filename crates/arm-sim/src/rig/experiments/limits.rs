@@ -24,7 +24,7 @@
 //! `G = T̂_l/T̂_d` at that point, and the search then moves the shaft by `G·T̂_d/Z`. The
 //! achieved impedances are in the data, and their mean distance from the grid in the table.
 
-use super::{sig3, Comparison, Experiment, ExperimentOutput, RigContext, SWEEP_DT_S};
+use super::{sig3, Comparison, Experiment, ExperimentOutput, Heading, RigContext, SWEEP_DT_S};
 use crate::model::ArmModel;
 use crate::plot::{render_heatmap, HeatMap, Marker};
 use crate::report::RenderedPlot;
@@ -362,26 +362,21 @@ pub fn limits(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
         sig3(ours.max_motor_torque_nm),
         rated
     )];
-    Ok(ExperimentOutput {
+    let heading = Heading {
         experiment: Experiment::Limits,
         title: "Performance limits over the impedance plane".to_string(),
         section: thesis.section.clone(),
         method: format!(
             "At each of {:?} rad/s, a {n} × {n} grid of impedances Z (cell centres over ±max(2k, \
-             1.5Jω²)). Desired torque A·sin(ωt) with the loop closed while the position motor \
-             moves the shaft to present Z; the largest A of a {LADDER_RUNGS}-rung geometric ladder \
-             from {rated} down to {LADDER_MIN_NM} N·m whose output stays within {} % of a \
-             sinusoid of amplitude A (amplitude error and distortion, not the loop's phase lag: \
-             see the module docs of `rig::experiments::limits`). Value: the output torque \
-             amplitude of that run.",
+         1.5Jω²)). Desired torque A·sin(ωt) with the loop closed while the position motor \
+         moves the shaft to present Z; the largest A of a {LADDER_RUNGS}-rung geometric ladder \
+         from {rated} down to {LADDER_MIN_NM} N·m whose output stays within {} % of a \
+         sinusoid of amplitude A (amplitude error and distortion, not the loop's phase lag: \
+         see the module docs of `rig::experiments::limits`). Value: the output torque \
+         amplitude of that run.",
             LIMIT_FREQUENCIES_RAD_S,
             100.0 * thesis.error_tolerance
         ),
-        comparisons,
-        findings,
-        data,
-        plot_files: Vec::new(),
-        wall_time_s: 0.0,
-        plots,
-    })
+    };
+    Ok(heading.output(comparisons, findings, data, plots))
 }

@@ -138,6 +138,50 @@ pub struct ExperimentOutput {
     pub plots: Vec<RenderedPlot>,
 }
 
+/// What an experiment is and how it was run: the head of its [`ExperimentOutput`].
+#[derive(Debug, Clone)]
+pub struct Heading {
+    /// Which experiment.
+    pub experiment: Experiment,
+    /// Title for the report.
+    pub title: String,
+    /// The thesis's section.
+    pub section: String,
+    /// How it was run, in a few sentences.
+    pub method: String,
+}
+
+impl Heading {
+    /// The experiment's output, its plot files and wall time left for [`run_experiment`] to
+    /// fill in.
+    pub fn output(
+        self,
+        comparisons: Vec<Comparison>,
+        findings: Vec<String>,
+        data: serde_json::Value,
+        plots: Vec<RenderedPlot>,
+    ) -> ExperimentOutput {
+        let Heading {
+            experiment,
+            title,
+            section,
+            method,
+        } = self;
+        ExperimentOutput {
+            experiment,
+            title,
+            section,
+            method,
+            comparisons,
+            findings,
+            data,
+            plot_files: Vec::new(),
+            wall_time_s: 0.0,
+            plots,
+        }
+    }
+}
+
 /// A named actuator variant of an experiment.
 #[derive(Debug, Clone)]
 pub struct Variant {
@@ -269,6 +313,38 @@ pub(crate) fn bode_series(
         frequencies_rad_s: freqs.to_vec(),
         response,
     }
+}
+
+/// A Bode plot of `series`, rendered as `file_name`.
+pub(crate) fn bode_plot(
+    file_name: &str,
+    title: &str,
+    magnitude_label: &str,
+    series: Vec<crate::plot::BodeSeries>,
+    legend: crate::plot::LegendCorner,
+) -> Result<RenderedPlot, RigError> {
+    Ok(RenderedPlot {
+        file_name: file_name.to_string(),
+        svg: crate::plot::render_bode(&crate::plot::BodePlot {
+            title: title.to_string(),
+            magnitude_label: magnitude_label.to_string(),
+            series,
+            legend,
+        })?,
+    })
+}
+
+/// One Bode series per simulated run, labelled `simulation, LABEL`, at `freqs`.
+pub(crate) fn simulated_series<'a>(
+    labels: impl IntoIterator<Item = &'a str>,
+    freqs: &[f64],
+    responses: &[Vec<num_complex::Complex64>],
+) -> Vec<crate::plot::BodeSeries> {
+    labels
+        .into_iter()
+        .zip(responses)
+        .map(|(label, g)| bode_series(format!("simulation, {label}"), freqs, g.clone()))
+        .collect()
 }
 
 /// A sweep's responses as JSON: frequencies, magnitudes, phases in degrees.
