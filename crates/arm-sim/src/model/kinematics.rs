@@ -210,6 +210,24 @@ impl ArmModel {
         q: &[f64],
         gravity_m_s2: [f64; 3],
     ) -> Result<Vec<f64>, ModelError> {
+        self.per_revolute_joint(q, |frames, origin, axis, links| {
+            let moment = links.iter().fold([0.0; 3], |acc, &i| {
+                let com = frames[i].point(self.links[i].com);
+                let force = scale(gravity_m_s2, self.links[i].mass_kg);
+                add(acc, cross(sub(com, origin), force))
+            });
+            dot(axis, moment)
+        })
+    }
+
+    /// `per_joint(frames, origin, axis, links)` for each revolute joint at configuration `q`,
+    /// in the order of [`ArmModel::joints`]: the link frames, the joint's world origin and unit
+    /// axis, and the links it moves.
+    fn per_revolute_joint(
+        &self,
+        q: &[f64],
+        per_joint: impl Fn(&[Frame], V3, V3, &[usize]) -> f64,
+    ) -> Result<Vec<f64>, ModelError> {
         self.check_configuration(q)?;
         let tree = self.tree()?;
         let (frames, joint_frames) = self.poses(&tree, q);
@@ -217,12 +235,7 @@ impl ArmModel {
         let mut out = vec![0.0; self.joints.len()];
         for ((j, (origin, axis)), links) in tree.joints.iter().zip(joint_frames).zip(distal) {
             let Some((k, _)) = j.revolute else { continue };
-            let moment = links.iter().fold([0.0; 3], |acc, &i| {
-                let com = frames[i].point(self.links[i].com);
-                let force = scale(gravity_m_s2, self.links[i].mass_kg);
-                add(acc, cross(sub(com, origin), force))
-            });
-            out[k] = dot(axis, moment);
+            out[k] = per_joint(&frames, origin, axis, &links);
         }
         Ok(out)
     }
@@ -280,14 +293,8 @@ impl ArmModel {
     /// [`ArmModel::joints`]. This is the load-side inertia the joint's spring works against:
     /// `√(k / J)` is the load-side natural frequency of the joint with its actuator's motor held.
     pub fn load_inertias_kg_m2(&self, q: &[f64]) -> Result<Vec<f64>, ModelError> {
-        self.check_configuration(q)?;
-        let tree = self.tree()?;
-        let (frames, joint_frames) = self.poses(&tree, q);
-        let distal = self.distal_links(&tree);
-        let mut out = vec![0.0; self.joints.len()];
-        for ((j, (origin, axis)), links) in tree.joints.iter().zip(joint_frames).zip(distal) {
-            let Some((k, _)) = j.revolute else { continue };
-            out[k] = links
+        self.per_revolute_joint(q, |frames, origin, axis, links| {
+            links
                 .iter()
                 .map(|&i| {
                     let link = &self.links[i];
@@ -297,9 +304,8 @@ impl ArmModel {
                     let off_axis = sub(r, scale(axis, dot(r, axis)));
                     about_com + link.mass_kg * dot(off_axis, off_axis)
                 })
-                .sum();
-        }
-        Ok(out)
+                .sum()
+        })
     }
 }
 
