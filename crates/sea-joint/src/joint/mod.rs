@@ -283,17 +283,19 @@ impl SeaJoint {
 
     /// Replaces the command; it takes effect at the next controller tick.
     ///
-    /// It also has the next coupled step ([`crate::coupling`]) take a fresh copy of the joint's
-    /// mechanics for its prediction (as a reset does). That copy's cache decides only the last
-    /// bits of a coupled step, but a host that sets the same command every step gets other bits
-    /// than one that sets it once; set it when it changes. (The rapier adapter before the
-    /// coupling module behaved so, and every shipped result depends on it.)
+    /// A command different from the present one also has the next coupled step
+    /// ([`crate::coupling`]) take a fresh copy of the joint's mechanics for its prediction (as a
+    /// reset does); that copy's cache decides only the last bits of a coupled step. Setting the
+    /// same command again changes nothing, so a host that sets it every step gets the same bits
+    /// as one that sets it once.
     pub fn set_command(&mut self, command: Command) -> Result<(), StepError> {
         if !command.is_finite() {
             return Err(StepError::BadCommand(command));
         }
-        self.command = command;
-        self.coupling_stale = true;
+        if command != self.command {
+            self.command = command;
+            self.coupling_stale = true;
+        }
         Ok(())
     }
 
