@@ -5,7 +5,7 @@ use sea_core::Command;
 
 use crate::error::{guard, FfiError, SeaStatus};
 use crate::ffi;
-use crate::joint::SeaJoint;
+use crate::joint::{read_joint, SeaJoint};
 
 /// The mode of a `SeaCommand` (the value of its `kind` field).
 #[repr(u32)]
@@ -178,12 +178,8 @@ pub unsafe extern "C" fn sea_joint_get_command(
     out: *mut SeaCommand,
 ) -> SeaStatus {
     guard("sea_joint_get_command", || {
-        ffi::check_out(out, "out")?;
-        // SAFETY: `joint` is NULL or a live handle (contract).
-        let j = unsafe { ffi::borrow(joint, "joint")? };
-        // SAFETY: `out` is non-NULL and writable.
-        unsafe { ffi::write(out, SeaCommand::from_command(j.inner.command())) };
-        Ok(())
+        // SAFETY: the function's contract is `read_joint`'s.
+        unsafe { read_joint(joint, out, "out", |j| SeaCommand::from_command(j.command())) }
     })
 }
 

@@ -119,26 +119,24 @@ pub unsafe extern "C" fn sea_joint_step_coupled(
     other_dv_rad_s: f64,
     out: *mut SeaCoupledOutput,
 ) -> SeaStatus {
-    guard("sea_joint_step_coupled", || {
-        ffi::check_out(out, "out")?;
-        let spec = spec(dt_s, substeps)?;
-        if !(inverse_inertia.is_finite() && inverse_inertia >= 0.0) {
-            return Err(FfiError::invalid(format!(
-                "inverse_inertia = {inverse_inertia} 1/(kg·m²) must be finite and >= 0"
-            )));
-        }
-        finite_load(0, load_angle_rad, load_velocity_rad_s)?;
-        // SAFETY: `joint` is NULL or a live, unshared handle (contract).
-        let j = unsafe { ffi::borrow_mut(joint, "joint")? };
-        let dof = DofInput {
-            angle_rad: load_angle_rad,
-            velocity_rad_s: load_velocity_rad_s,
-            other_dv_rad_s,
-        };
-        let o = coupling::step_one(&mut j.inner, spec, dof, inverse_inertia)?;
-        // SAFETY: `out` is non-NULL and writable.
-        unsafe { ffi::write(out, o.into()) };
-        Ok(())
+    // SAFETY: `out` is NULL or writable, `joint` NULL or a live, unshared handle (contract).
+    guard("sea_joint_step_coupled", || unsafe {
+        ffi::write_out(out, "out", || {
+            let spec = spec(dt_s, substeps)?;
+            if !(inverse_inertia.is_finite() && inverse_inertia >= 0.0) {
+                return Err(FfiError::invalid(format!(
+                    "inverse_inertia = {inverse_inertia} 1/(kg·m²) must be finite and >= 0"
+                )));
+            }
+            finite_load(0, load_angle_rad, load_velocity_rad_s)?;
+            let j = ffi::borrow_mut(joint, "joint")?;
+            let dof = DofInput {
+                angle_rad: load_angle_rad,
+                velocity_rad_s: load_velocity_rad_s,
+                other_dv_rad_s,
+            };
+            Ok(coupling::step_one(&mut j.inner, spec, dof, inverse_inertia)?.into())
+        })
     })
 }
 
@@ -175,13 +173,9 @@ pub unsafe extern "C" fn sea_coupled_step(
     torque_out: *mut f64,
 ) -> SeaStatus {
     guard("sea_coupled_step", || {
-        ffi::check_out_array(torque_out, n, "torque_out")?;
-        let mut c = SeaCoupler::default();
-        // SAFETY: the function's contract covers `step_inner`'s.
-        unsafe { c.step_inner(joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv)? };
-        // SAFETY: `torque_out` holds `n` doubles (contract, non-NULL checked).
-        unsafe { c.write_torques(torque_out) };
-        Ok(())
+        let inputs = (joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv);
+        // SAFETY: the function's contract covers `step_torques`'s.
+        unsafe { SeaCoupler::default().step_torques(inputs, torque_out) }
     })
 }
 
@@ -208,14 +202,9 @@ pub unsafe extern "C" fn sea_coupled_step_detailed(
     report: *mut SeaCoupledReport,
 ) -> SeaStatus {
     guard("sea_coupled_step_detailed", || {
-        ffi::check_out_array(out, n, "out")?;
-        let mut c = SeaCoupler::default();
-        // SAFETY: the function's contract covers `step_inner`'s.
-        let r = unsafe { c.step_inner(joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv)? };
-        // SAFETY: `out` holds `n` outputs (contract, non-NULL checked); `report` NULL or
-        // writable.
-        unsafe { c.write_detailed(r, out, report) };
-        Ok(())
+        let inputs = (joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv);
+        // SAFETY: the function's contract covers `step_detailed`'s.
+        unsafe { SeaCoupler::default().step_detailed(inputs, out, report) }
     })
 }
 

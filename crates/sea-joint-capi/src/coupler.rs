@@ -61,24 +61,86 @@ impl JointSlots for HandleSlots<'_> {
     }
 }
 
+/// The inputs of an n-joint coupled step as the C functions take them, in their order:
+/// `(joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv)` (see `sea_coupler_step`).
+pub(crate) type StepInputs = (
+    *const *mut SeaJoint,
+    usize,
+    f64,
+    usize,
+    *const f64,
+    *const f64,
+    *const f64,
+    *const f64,
+);
+
 impl SeaCoupler {
+    /// The body of `sea_coupler_step` and `sea_coupled_step`: checks `torque_out`, steps, and
+    /// writes the torques into `torque_out[0..n]`.
+    ///
+    /// # Safety
+    /// As for `sea_coupler_step`.
+    pub(crate) unsafe fn step_torques(
+        &mut self,
+        inputs: StepInputs,
+        torque_out: *mut f64,
+    ) -> Result<(), FfiError> {
+        // SAFETY: the caller's contract.
+        unsafe { self.step_into(inputs, torque_out, "torque_out", |o| o.torque_nm) }?;
+        Ok(())
+    }
+
+    /// The body of `sea_coupler_step_detailed` and `sea_coupled_step_detailed`: checks `out`,
+    /// steps, writes the outputs into `out[0..n]`, and how the solve went into `*report` when
+    /// `report` is not NULL.
+    ///
+    /// # Safety
+    /// As for `sea_coupler_step_detailed`.
+    pub(crate) unsafe fn step_detailed(
+        &mut self,
+        inputs: StepInputs,
+        out: *mut SeaCoupledOutput,
+        report: *mut SeaCoupledReport,
+    ) -> Result<(), FfiError> {
+        // SAFETY: the caller's contract.
+        let r = unsafe { self.step_into(inputs, out, "out", |o| SeaCoupledOutput::from(*o)) }?;
+        if !report.is_null() {
+            // SAFETY: non-NULL and writable (contract).
+            unsafe { ffi::write(report, r.into()) };
+        }
+        Ok(())
+    }
+
+    /// Checks that the output array `out` (called `what`) can take `n` values, steps, and
+    /// writes `each` of every DOF's output into `out[0..n]`.
+    ///
+    /// # Safety
+    /// As for `sea_coupler_step`, with `out` in place of `torque_out`.
+    unsafe fn step_into<T>(
+        &mut self,
+        inputs: StepInputs,
+        out: *mut T,
+        what: &str,
+        each: impl Fn(&DofOutput) -> T,
+    ) -> Result<StepReport, FfiError> {
+        let (_, n, ..) = inputs;
+        ffi::check_out_array(out, n, what)?;
+        // SAFETY: the caller's contract covers `step_inner`'s.
+        let r = unsafe { self.step_inner(inputs) }?;
+        for (i, o) in self.outs.iter().enumerate() {
+            // SAFETY: `i < n`, within the caller's array (contract, non-NULL checked).
+            unsafe { ffi::write(out.add(i), each(o)) };
+        }
+        Ok(r)
+    }
+
     /// Reads every input into the buffers, checks it, and steps the joints; the outputs are
-    /// left in `self.outs`. The same checks, in the same order, as the one-shot functions.
+    /// left in `self.outs`. The same checks, in the same order, for every coupled-step function.
     ///
     /// # Safety
     /// As for `sea_coupler_step`, without the output arrays.
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) unsafe fn step_inner(
-        &mut self,
-        joints: *const *mut SeaJoint,
-        n: usize,
-        dt_s: f64,
-        substeps: usize,
-        q: *const f64,
-        qd: *const f64,
-        inverse_mass: *const f64,
-        other_dv: *const f64,
-    ) -> Result<StepReport, FfiError> {
+    unsafe fn step_inner(&mut self, inputs: StepInputs) -> Result<StepReport, FfiError> {
+        let (joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv) = inputs;
         if n == 0 {
             return Err(FfiError::invalid(
                 "n (the number of joints) must be at least 1",
@@ -131,38 +193,6 @@ impl SeaCoupler {
         let mut slots = unsafe { HandleSlots::new(handles) };
         Ok(coupler.step(spec, &mut slots, dofs, Some(&w[..]), outs)?)
     }
-
-    /// Writes the torques of the last step into `torque_out[0..n]`.
-    ///
-    /// # Safety
-    /// `torque_out` holds `self.outs.len()` writable doubles.
-    pub(crate) unsafe fn write_torques(&self, torque_out: *mut f64) {
-        for (i, o) in self.outs.iter().enumerate() {
-            // SAFETY: `i < n`, within the caller's array (contract).
-            unsafe { ffi::write(torque_out.add(i), o.torque_nm) };
-        }
-    }
-
-    /// Writes the outputs of the last step into `out[0..n]`, and `r` into `*report` when
-    /// `report` is not NULL.
-    ///
-    /// # Safety
-    /// `out` holds `self.outs.len()` writable outputs; `report` is NULL or writable.
-    pub(crate) unsafe fn write_detailed(
-        &self,
-        r: StepReport,
-        out: *mut SeaCoupledOutput,
-        report: *mut SeaCoupledReport,
-    ) {
-        for (i, o) in self.outs.iter().enumerate() {
-            // SAFETY: `i < n`, within the caller's array (contract).
-            unsafe { ffi::write(out.add(i), SeaCoupledOutput::from(*o)) };
-        }
-        if !report.is_null() {
-            // SAFETY: non-NULL and writable (contract).
-            unsafe { ffi::write(report, r.into()) };
-        }
-    }
 }
 
 /// Makes an n-joint coupler and writes its handle into `*out` (NULL on failure). It holds no
@@ -176,10 +206,7 @@ impl SeaCoupler {
 pub unsafe extern "C" fn sea_coupler_new(out: *mut *mut SeaCoupler) -> SeaStatus {
     guard("sea_coupler_new", || {
         // SAFETY: `out` is NULL or writable (contract).
-        unsafe { ffi::clear_handle_out(out, "out")? };
-        // SAFETY: checked by `clear_handle_out`.
-        unsafe { ffi::give_handle(out, SeaCoupler::default()) };
-        Ok(())
+        unsafe { ffi::new_handle(out, || Ok(SeaCoupler::default())) }
     })
 }
 
@@ -191,7 +218,7 @@ pub unsafe extern "C" fn sea_coupler_new(out: *mut *mut SeaCoupler) -> SeaStatus
 #[no_mangle]
 pub unsafe extern "C" fn sea_coupler_free(coupler: *mut SeaCoupler) {
     crate::error::guard_value((), || {
-        // SAFETY: NULL or a live handle from `give_handle`, freed once (contract).
+        // SAFETY: NULL or a live handle from `new_handle`, freed once (contract).
         unsafe { ffi::free_handle(coupler) }
     })
 }
@@ -232,12 +259,9 @@ pub unsafe extern "C" fn sea_coupler_step(
     guard("sea_coupler_step", || {
         // SAFETY: `coupler` is NULL or a live, unshared handle (contract).
         let c = unsafe { ffi::borrow_mut(coupler, "coupler")? };
-        ffi::check_out_array(torque_out, n, "torque_out")?;
-        // SAFETY: the function's contract covers `step_inner`'s.
-        unsafe { c.step_inner(joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv)? };
-        // SAFETY: `torque_out` holds `n` doubles (contract, non-NULL checked).
-        unsafe { c.write_torques(torque_out) };
-        Ok(())
+        let inputs = (joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv);
+        // SAFETY: the function's contract covers `step_torques`'s.
+        unsafe { c.step_torques(inputs, torque_out) }
     })
 }
 
@@ -267,13 +291,9 @@ pub unsafe extern "C" fn sea_coupler_step_detailed(
     guard("sea_coupler_step_detailed", || {
         // SAFETY: `coupler` is NULL or a live, unshared handle (contract).
         let c = unsafe { ffi::borrow_mut(coupler, "coupler")? };
-        ffi::check_out_array(out, n, "out")?;
-        // SAFETY: the function's contract covers `step_inner`'s.
-        let r = unsafe { c.step_inner(joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv)? };
-        // SAFETY: `out` holds `n` outputs (contract, non-NULL checked); `report` NULL or
-        // writable.
-        unsafe { c.write_detailed(r, out, report) };
-        Ok(())
+        let inputs = (joints, n, dt_s, substeps, q, qd, inverse_mass, other_dv);
+        // SAFETY: the function's contract covers `step_detailed`'s.
+        unsafe { c.step_detailed(inputs, out, report) }
     })
 }
 

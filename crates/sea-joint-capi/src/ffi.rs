@@ -51,6 +51,23 @@ pub(crate) fn check_out<T>(ptr: *mut T, what: &str) -> Result<(), FfiError> {
     }
 }
 
+/// Writes the value `make` gives to the out-pointer `out` (called `what`): a NULL `out` is
+/// refused before `make` runs, and nothing is written when `make` fails.
+///
+/// # Safety
+/// `out` is NULL or points to `size_of::<T>()` writable bytes.
+pub(crate) unsafe fn write_out<T>(
+    out: *mut T,
+    what: &str,
+    make: impl FnOnce() -> Result<T, FfiError>,
+) -> Result<(), FfiError> {
+    check_out(out, what)?;
+    let value = make()?;
+    // SAFETY: non-NULL (checked above) and writable by the caller's contract.
+    unsafe { write(out, value) };
+    Ok(())
+}
+
 /// Writes `value` to `ptr`, which was checked non-NULL by [`check_out`].
 ///
 /// # Safety
@@ -60,32 +77,29 @@ pub(crate) unsafe fn write<T>(ptr: *mut T, value: T) {
     unsafe { ptr.write_unaligned(value) }
 }
 
-/// Makes a handle out-pointer safe to report failure through: NULL is refused, and `*out` is
-/// set to NULL so that a failed call leaves no dangling handle behind.
+/// Makes a new handle for the handle out-pointer `out`: NULL is refused and `*out` is set to
+/// NULL before `make` runs, so that a failed call leaves no dangling handle behind; then the
+/// value `make` gives moves to the heap and its handle is written to `*out`.
 ///
 /// # Safety
 /// `out` is NULL or points to a writable pointer.
-pub(crate) unsafe fn clear_handle_out<T>(out: *mut *mut T, what: &str) -> Result<(), FfiError> {
-    check_out(out, what)?;
+pub(crate) unsafe fn new_handle<T>(
+    out: *mut *mut T,
+    make: impl FnOnce() -> Result<T, FfiError>,
+) -> Result<(), FfiError> {
+    check_out(out, "out")?;
     // SAFETY: non-NULL and writable by the caller's contract.
     unsafe { write(out, std::ptr::null_mut()) };
+    let handle = Box::into_raw(Box::new(make()?));
+    // SAFETY: as above.
+    unsafe { write(out, handle) };
     Ok(())
 }
 
-/// Moves `value` to the heap and writes the new handle to `out`.
+/// Drops a handle made by [`new_handle`]; NULL is ignored.
 ///
 /// # Safety
-/// `out` was checked by [`clear_handle_out`].
-pub(crate) unsafe fn give_handle<T>(out: *mut *mut T, value: T) {
-    let handle = Box::into_raw(Box::new(value));
-    // SAFETY: `out` is non-NULL and writable (checked by `clear_handle_out`).
-    unsafe { write(out, handle) };
-}
-
-/// Drops a handle made by [`give_handle`]; NULL is ignored.
-///
-/// # Safety
-/// `ptr` is NULL or a handle from [`give_handle`] of the same `T` that has not been freed, and
+/// `ptr` is NULL or a handle from [`new_handle`] of the same `T` that has not been freed, and
 /// is not used afterwards.
 pub(crate) unsafe fn free_handle<T>(ptr: *mut T) {
     if !ptr.is_null() {

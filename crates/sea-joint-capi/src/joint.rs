@@ -56,17 +56,32 @@ unsafe fn new_joint(
     seed: Option<u64>,
     out: *mut *mut SeaJoint,
 ) -> Result<(), FfiError> {
-    // SAFETY: `out` is NULL or writable (caller's contract).
-    unsafe { ffi::clear_handle_out(out, "out")? };
-    // SAFETY: `params` is NULL or a live handle (caller's contract).
-    let p = unsafe { ffi::borrow(params, "params")? };
-    let inner = match seed {
-        Some(seed) => sea_core::SeaJoint::with_seed(p.inner.clone(), seed)?,
-        None => sea_core::SeaJoint::new(p.inner.clone())?,
-    };
-    // SAFETY: `out` was checked by `clear_handle_out`.
-    unsafe { ffi::give_handle(out, SeaJoint { inner }) };
-    Ok(())
+    // SAFETY: `out` is NULL or writable, `params` NULL or a live handle (caller's contract).
+    unsafe {
+        ffi::new_handle(out, || {
+            let p = ffi::borrow(params, "params")?.inner.clone();
+            let inner = match seed {
+                Some(seed) => sea_core::SeaJoint::with_seed(p, seed)?,
+                None => sea_core::SeaJoint::new(p)?,
+            };
+            Ok(SeaJoint { inner })
+        })
+    }
+}
+
+/// Writes `get` of the joint behind `joint` to the out-pointer `out` (called `what`), which is
+/// checked first: the body of every function that reads one value off a joint.
+///
+/// # Safety
+/// `joint` is NULL or a live handle; `out` is NULL or writable.
+pub(crate) unsafe fn read_joint<T>(
+    joint: *const SeaJoint,
+    out: *mut T,
+    what: &str,
+    get: impl FnOnce(&sea_core::SeaJoint) -> T,
+) -> Result<(), FfiError> {
+    // SAFETY: the caller's contract.
+    unsafe { ffi::write_out(out, what, || Ok(get(&ffi::borrow(joint, "joint")?.inner))) }
 }
 
 /// Makes a joint of `params` at rest (untwisted spring, load at 0 rad, command off), its sensor
@@ -112,14 +127,9 @@ pub unsafe extern "C" fn sea_joint_clone(
     joint: *const SeaJoint,
     out: *mut *mut SeaJoint,
 ) -> SeaStatus {
-    guard("sea_joint_clone", || {
-        // SAFETY: `out` is NULL or writable (contract).
-        unsafe { ffi::clear_handle_out(out, "out")? };
-        // SAFETY: `joint` is NULL or a live handle (contract).
-        let j = unsafe { ffi::borrow(joint, "joint")? };
-        // SAFETY: `out` was checked by `clear_handle_out`.
-        unsafe { ffi::give_handle(out, j.clone()) };
-        Ok(())
+    // SAFETY: `out` is NULL or writable, `joint` NULL or a live handle (contract).
+    guard("sea_joint_clone", || unsafe {
+        ffi::new_handle(out, || Ok(ffi::borrow(joint, "joint")?.clone()))
     })
 }
 
@@ -130,7 +140,7 @@ pub unsafe extern "C" fn sea_joint_clone(
 #[no_mangle]
 pub unsafe extern "C" fn sea_joint_free(joint: *mut SeaJoint) {
     guard_value((), || {
-        // SAFETY: NULL or a live handle from `give_handle`, freed once (contract).
+        // SAFETY: NULL or a live handle from `new_handle`, freed once (contract).
         unsafe { ffi::free_handle(joint) }
     })
 }
@@ -144,15 +154,12 @@ pub unsafe extern "C" fn sea_joint_get_params(
     joint: *const SeaJoint,
     out: *mut *mut SeaParams,
 ) -> SeaStatus {
-    guard("sea_joint_get_params", || {
-        // SAFETY: `out` is NULL or writable (contract).
-        unsafe { ffi::clear_handle_out(out, "out")? };
-        // SAFETY: `joint` is NULL or a live handle (contract).
-        let j = unsafe { ffi::borrow(joint, "joint")? };
-        let inner = j.inner.params().clone();
-        // SAFETY: `out` was checked by `clear_handle_out`.
-        unsafe { ffi::give_handle(out, SeaParams { inner }) };
-        Ok(())
+    // SAFETY: `out` is NULL or writable, `joint` NULL or a live handle (contract).
+    guard("sea_joint_get_params", || unsafe {
+        ffi::new_handle(out, || {
+            let inner = ffi::borrow(joint, "joint")?.inner.params().clone();
+            Ok(SeaParams { inner })
+        })
     })
 }
 
@@ -163,12 +170,8 @@ pub unsafe extern "C" fn sea_joint_get_params(
 #[no_mangle]
 pub unsafe extern "C" fn sea_joint_seed(joint: *const SeaJoint, seed_out: *mut u64) -> SeaStatus {
     guard("sea_joint_seed", || {
-        ffi::check_out(seed_out, "seed_out")?;
-        // SAFETY: `joint` is NULL or a live handle (contract).
-        let j = unsafe { ffi::borrow(joint, "joint")? };
-        // SAFETY: `seed_out` is non-NULL and writable.
-        unsafe { ffi::write(seed_out, j.inner.seed()) };
-        Ok(())
+        // SAFETY: the function's contract is `read_joint`'s.
+        unsafe { read_joint(joint, seed_out, "seed_out", sea_core::SeaJoint::seed) }
     })
 }
 
@@ -240,14 +243,13 @@ pub unsafe extern "C" fn sea_joint_step(
     load_velocity_rad_s: f64,
     torque_out: *mut f64,
 ) -> SeaStatus {
-    guard("sea_joint_step", || {
-        ffi::check_out(torque_out, "torque_out")?;
-        // SAFETY: `joint` is NULL or a live, unshared handle (contract).
-        let j = unsafe { ffi::borrow_mut(joint, "joint")? };
-        let torque = j.inner.step(dt_s, load_angle_rad, load_velocity_rad_s)?;
-        // SAFETY: `torque_out` is non-NULL and writable.
-        unsafe { ffi::write(torque_out, torque) };
-        Ok(())
+    // SAFETY: `torque_out` is NULL or writable, `joint` NULL or a live, unshared handle
+    // (contract).
+    guard("sea_joint_step", || unsafe {
+        ffi::write_out(torque_out, "torque_out", || {
+            let j = ffi::borrow_mut(joint, "joint")?;
+            Ok(j.inner.step(dt_s, load_angle_rad, load_velocity_rad_s)?)
+        })
     })
 }
 

@@ -6,7 +6,7 @@ use std::sync::OnceLock;
 
 use sea_core::ActuatorParams;
 
-use crate::error::{guard, guard_value, SeaStatus};
+use crate::error::{guard, guard_value, FfiError, SeaStatus};
 use crate::ffi;
 
 /// An immutable, validated actuator description (opaque). Made by `sea_params_preset`,
@@ -25,6 +25,24 @@ impl SeaParams {
     }
 }
 
+/// Writes to `*out` a new handle holding `change` of a copy of `params`' description.
+///
+/// # Safety
+/// `params` is NULL or a live handle; `out` is NULL or writable.
+unsafe fn derive(
+    params: *const SeaParams,
+    out: *mut *mut SeaParams,
+    change: impl FnOnce(ActuatorParams) -> ActuatorParams,
+) -> Result<(), FfiError> {
+    // SAFETY: `out` is NULL or writable, `params` NULL or a live handle (caller's contract).
+    unsafe {
+        ffi::new_handle(out, || {
+            let inner = change(ffi::borrow(params, "params")?.inner.clone());
+            Ok(SeaParams { inner })
+        })
+    }
+}
+
 /// Makes the preset actuator called `name` (see `sea_preset_name`; `"williamson1995"` is the
 /// thesis's actuator) and writes its handle to `*out`.
 ///
@@ -38,15 +56,12 @@ pub unsafe extern "C" fn sea_params_preset(
     name: *const c_char,
     out: *mut *mut SeaParams,
 ) -> SeaStatus {
-    guard("sea_params_preset", || {
-        // SAFETY: `out` is NULL or writable (contract).
-        unsafe { ffi::clear_handle_out(out, "out")? };
-        // SAFETY: `name` is NULL or NUL-terminated (contract).
-        let name = unsafe { ffi::c_str(name, "name")? };
-        let inner = sea_core::preset(name)?;
-        // SAFETY: `out` was checked by `clear_handle_out`.
-        unsafe { ffi::give_handle(out, SeaParams { inner }) };
-        Ok(())
+    // SAFETY: `out` is NULL or writable, `name` NULL or NUL-terminated (contract).
+    guard("sea_params_preset", || unsafe {
+        ffi::new_handle(out, || {
+            let inner = sea_core::preset(ffi::c_str(name, "name")?)?;
+            Ok(SeaParams { inner })
+        })
     })
 }
 
@@ -64,15 +79,12 @@ pub unsafe extern "C" fn sea_params_from_toml(
     toml: *const c_char,
     out: *mut *mut SeaParams,
 ) -> SeaStatus {
-    guard("sea_params_from_toml", || {
-        // SAFETY: `out` is NULL or writable (contract).
-        unsafe { ffi::clear_handle_out(out, "out")? };
-        // SAFETY: `toml` is NULL or NUL-terminated (contract).
-        let text = unsafe { ffi::c_str(toml, "toml")? };
-        let inner = ActuatorParams::from_toml_str(text)?;
-        // SAFETY: `out` was checked by `clear_handle_out`.
-        unsafe { ffi::give_handle(out, SeaParams { inner }) };
-        Ok(())
+    // SAFETY: `out` is NULL or writable, `toml` NULL or NUL-terminated (contract).
+    guard("sea_params_from_toml", || unsafe {
+        ffi::new_handle(out, || {
+            let inner = ActuatorParams::from_toml_str(ffi::c_str(toml, "toml")?)?;
+            Ok(SeaParams { inner })
+        })
     })
 }
 
@@ -86,15 +98,9 @@ pub unsafe extern "C" fn sea_params_without_losses(
     params: *const SeaParams,
     out: *mut *mut SeaParams,
 ) -> SeaStatus {
-    guard("sea_params_without_losses", || {
-        // SAFETY: `out` is NULL or writable (contract).
-        unsafe { ffi::clear_handle_out(out, "out")? };
-        // SAFETY: `params` is NULL or a live handle (contract).
-        let p = unsafe { ffi::borrow(params, "params")? };
-        let inner = p.inner.clone().without_losses();
-        // SAFETY: `out` was checked by `clear_handle_out`.
-        unsafe { ffi::give_handle(out, SeaParams { inner }) };
-        Ok(())
+    // SAFETY: the function's contract is `derive`'s.
+    guard("sea_params_without_losses", || unsafe {
+        derive(params, out, ActuatorParams::without_losses)
     })
 }
 
@@ -110,15 +116,9 @@ pub unsafe extern "C" fn sea_params_passive(
     params: *const SeaParams,
     out: *mut *mut SeaParams,
 ) -> SeaStatus {
-    guard("sea_params_passive", || {
-        // SAFETY: `out` is NULL or writable (contract).
-        unsafe { ffi::clear_handle_out(out, "out")? };
-        // SAFETY: `params` is NULL or a live handle (contract).
-        let p = unsafe { ffi::borrow(params, "params")? };
-        let inner = p.inner.clone().passive();
-        // SAFETY: `out` was checked by `clear_handle_out`.
-        unsafe { ffi::give_handle(out, SeaParams { inner }) };
-        Ok(())
+    // SAFETY: the function's contract is `derive`'s.
+    guard("sea_params_passive", || unsafe {
+        derive(params, out, ActuatorParams::passive)
     })
 }
 
@@ -131,15 +131,8 @@ pub unsafe extern "C" fn sea_params_clone(
     params: *const SeaParams,
     out: *mut *mut SeaParams,
 ) -> SeaStatus {
-    guard("sea_params_clone", || {
-        // SAFETY: `out` is NULL or writable (contract).
-        unsafe { ffi::clear_handle_out(out, "out")? };
-        // SAFETY: `params` is NULL or a live handle (contract).
-        let p = unsafe { ffi::borrow(params, "params")? };
-        // SAFETY: `out` was checked by `clear_handle_out`.
-        unsafe { ffi::give_handle(out, p.clone()) };
-        Ok(())
-    })
+    // SAFETY: the function's contract is `derive`'s.
+    guard("sea_params_clone", || unsafe { derive(params, out, |p| p) })
 }
 
 /// Writes the TOML text of `params` (NUL-terminated, UTF-8) into `buf` of `len` bytes, and the
@@ -176,7 +169,7 @@ pub unsafe extern "C" fn sea_params_to_toml(
 #[no_mangle]
 pub unsafe extern "C" fn sea_params_free(params: *mut SeaParams) {
     guard_value((), || {
-        // SAFETY: NULL or a live handle from `give_handle`, freed once (contract).
+        // SAFETY: NULL or a live handle from `new_handle`, freed once (contract).
         unsafe { ffi::free_handle(params) }
     })
 }

@@ -1,8 +1,7 @@
 //! Everything observable about a joint, filled by one call.
 
 use crate::error::{guard, SeaStatus};
-use crate::ffi;
-use crate::joint::SeaJoint;
+use crate::joint::{read_joint, SeaJoint};
 
 /// A snapshot of a joint: its clock, state, energies, energy ledger (cumulative since the last
 /// reset), statistics and limit events. Angles and torques are at the joint (gearbox output).
@@ -144,12 +143,8 @@ pub unsafe extern "C" fn sea_joint_telemetry(
     out: *mut SeaTelemetry,
 ) -> SeaStatus {
     guard("sea_joint_telemetry", || {
-        ffi::check_out(out, "out")?;
-        // SAFETY: `joint` is NULL or a live handle (contract).
-        let j = unsafe { ffi::borrow(joint, "joint")? };
-        // SAFETY: `out` is non-NULL and writable.
-        unsafe { ffi::write(out, SeaTelemetry::of(&j.inner)) };
-        Ok(())
+        // SAFETY: the function's contract is `read_joint`'s.
+        unsafe { read_joint(joint, out, "out", SeaTelemetry::of) }
     })
 }
 

@@ -3,7 +3,7 @@
 use numpy::PyUntypedArrayMethods;
 use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray2, PyReadonlyArray3};
 use pyo3::prelude::*;
-use pyo3::types::{PyBytes, PyDict, PyList, PyTuple, PyType};
+use pyo3::types::{PyBytes, PyDict, PyList, PyTuple};
 use rayon::prelude::*;
 use sea_joint::coupling::{self, DofInput, StepSpec};
 use sea_joint::{ActuatorParams, Command, JointReset, SeaJoint};
@@ -11,7 +11,9 @@ use sea_joint::{ActuatorParams, Command, JointReset, SeaJoint};
 use crate::arrays::{check_layout, env_joint, mask_vec, slice2, PerJoint, PerJointView};
 use crate::command::{command_from_py, command_to_py};
 use crate::errors::{index_err, sea_err, value_err};
-use crate::joint::{state_from_bytes, state_to_bytes, write_state_vec, PyJoint};
+use crate::joint::{
+    reduce_with_params, state_from_bytes, state_to_bytes, write_state_vec, PyJoint, Reduced,
+};
 use crate::params::PyParams;
 
 /// Banks with fewer joints than this step on the calling thread: below it rayon's hand-off
@@ -40,9 +42,17 @@ const PARALLEL_CHUNK: usize = 64;
 #[derive(Debug, Clone)]
 pub struct PyBank {
     params: ActuatorParams,
+    /// Number of environments (rows).
+    #[pyo3(get, name = "num_envs")]
     envs: usize,
+    /// Joints per environment (columns).
+    #[pyo3(get, name = "num_joints")]
     per_env: usize,
+    /// The base seed given at construction (or to the last `reset(seed=...)` of every joint).
+    #[pyo3(get)]
     seed: u64,
+    /// Whether steps may run on rayon's thread pool (settable).
+    #[pyo3(get, set)]
     parallel: bool,
     joints: Vec<SeaJoint>,
 }
@@ -72,6 +82,17 @@ where
             *o = f(i, j)?;
         }
         Ok(())
+    }
+}
+
+/// Refuses a step length that is not finite and > 0.
+fn check_dt(dt: f64) -> PyResult<()> {
+    if dt.is_finite() && dt > 0.0 {
+        Ok(())
+    } else {
+        Err(value_err(format!(
+            "step length dt = {dt} s must be finite and > 0"
+        )))
     }
 }
 
@@ -120,6 +141,33 @@ impl PyBank {
             }
             None => Ok(PyArray2::zeros(py, self.shape(), false)),
         }
+    }
+
+    /// Steps every joint `i` by `step(i, joint)` with the GIL released (in parallel if asked
+    /// and worth it), its torque written into `out` (checked) or a new array, which is
+    /// returned. The inputs are checked before: this is where joints move.
+    fn step_each<'py, F>(
+        &mut self,
+        py: Python<'py>,
+        out: Option<Bound<'py, PyArray2<f64>>>,
+        step: F,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>>
+    where
+        F: Fn(usize, &mut SeaJoint) -> Result<f64, String> + Sync + Send,
+    {
+        let out = self.out_array(py, out)?;
+        let mut rw = out
+            .try_readwrite()
+            .map_err(|e| value_err(format!("out: {e} (out must not be an input array)")))?;
+        let os = rw
+            .as_slice_mut()
+            .map_err(|e| value_err(format!("out: {e}")))?;
+        let parallel = self.parallel;
+        let joints = &mut self.joints;
+        let res = py.detach(|| for_each_joint(joints, os, parallel, step));
+        drop(rw);
+        res.map_err(value_err)?;
+        Ok(out)
     }
 
     /// Sets `make(i)` as the command of every joint the mask selects, after checking them all.
@@ -204,18 +252,6 @@ impl PyBank {
         (self.envs, self.per_env)
     }
 
-    /// Number of environments (rows).
-    #[getter]
-    fn num_envs(&self) -> usize {
-        self.envs
-    }
-
-    /// Joints per environment (columns).
-    #[getter]
-    fn num_joints(&self) -> usize {
-        self.per_env
-    }
-
     /// Total number of joints, `envs * joints`.
     #[getter]
     fn size(&self) -> usize {
@@ -224,23 +260,6 @@ impl PyBank {
 
     fn __len__(&self) -> usize {
         self.n()
-    }
-
-    /// The base seed given at construction (or to the last `reset(seed=...)` of every joint).
-    #[getter]
-    fn seed(&self) -> u64 {
-        self.seed
-    }
-
-    /// Whether steps may run on rayon's thread pool (settable).
-    #[getter]
-    fn get_parallel(&self) -> bool {
-        self.parallel
-    }
-
-    #[setter]
-    fn set_parallel(&mut self, parallel: bool) {
-        self.parallel = parallel;
     }
 
     /// The joints' parameters.
@@ -269,11 +288,7 @@ impl PyBank {
         out: Option<Bound<'py, PyArray2<f64>>>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let shape = self.shape();
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(value_err(format!(
-                "step length dt = {dt} s must be finite and > 0"
-            )));
-        }
+        check_dt(dt)?;
         let qs = slice2("q", &q, shape)?;
         let qds = slice2("qd", &qd, shape)?;
         for (name, s) in [("q", qs), ("qd", qds)] {
@@ -286,23 +301,9 @@ impl PyBank {
                 )));
             }
         }
-        let out = self.out_array(py, out)?;
-        let mut rw = out
-            .try_readwrite()
-            .map_err(|e| value_err(format!("out: {e} (out must not be an input array)")))?;
-        let os = rw
-            .as_slice_mut()
-            .map_err(|e| value_err(format!("out: {e}")))?;
-        let parallel = self.parallel;
-        let joints = &mut self.joints;
-        let res = py.detach(|| {
-            for_each_joint(joints, os, parallel, |i, j| {
-                j.step(dt, qs[i], qds[i]).map_err(|e| e.to_string())
-            })
-        });
-        drop(rw);
-        res.map_err(value_err)?;
-        Ok(out)
+        self.step_each(py, out, |i, j| {
+            j.step(dt, qs[i], qds[i]).map_err(|e| e.to_string())
+        })
     }
 
     /// The energy-consistent coupled step (`SeaJoint.step_coupled`) of every joint, each on
@@ -324,11 +325,7 @@ impl PyBank {
         out: Option<Bound<'py, PyArray2<f64>>>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let shape = self.shape();
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(value_err(format!(
-                "step length dt = {dt} s must be finite and > 0"
-            )));
-        }
+        check_dt(dt)?;
         if substeps == 0 {
             return Err(value_err(
                 "substeps = 0: the host takes at least one sub-step per step",
@@ -360,31 +357,17 @@ impl PyBank {
                 wv.at(i)
             )));
         }
-        let out = self.out_array(py, out)?;
-        let mut rw = out
-            .try_readwrite()
-            .map_err(|e| value_err(format!("out: {e} (out must not be an input array)")))?;
-        let os = rw
-            .as_slice_mut()
-            .map_err(|e| value_err(format!("out: {e}")))?;
-        let parallel = self.parallel;
-        let joints = &mut self.joints;
         let spec = StepSpec { dt_s: dt, substeps };
-        let res = py.detach(|| {
-            for_each_joint(joints, os, parallel, |i, j| {
-                let dof = DofInput {
-                    angle_rad: qs[i],
-                    velocity_rad_s: qds[i],
-                    other_dv_rad_s: dvv.at(i),
-                };
-                coupling::step_one(j, spec, dof, wv.at(i))
-                    .map(|o| o.torque_nm)
-                    .map_err(|e| e.to_string())
-            })
-        });
-        drop(rw);
-        res.map_err(value_err)?;
-        Ok(out)
+        self.step_each(py, out, |i, j| {
+            let dof = DofInput {
+                angle_rad: qs[i],
+                velocity_rad_s: qds[i],
+                other_dv_rad_s: dvv.at(i),
+            };
+            coupling::step_one(j, spec, dof, wv.at(i))
+                .map(|o| o.torque_nm)
+                .map_err(|e| e.to_string())
+        })
     }
 
     /// Closed-loop output torque `torque_nm` (N·m; a number or an array) for the joints the
@@ -768,23 +751,16 @@ impl PyBank {
 
     /// Pickles as `SeaBank(params, shape, seed, parallel)` and `__setstate__` of every joint's
     /// seed, state and command.
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyType>, Bound<'py, PyTuple>, Bound<'py, PyTuple>)> {
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
         let py = slf.py();
         let this = slf.borrow();
-        let params = Bound::new(py, PyParams::new(this.params.clone()))?;
-        let args = PyTuple::new(
-            py,
-            [
-                params.into_any(),
-                (this.envs, this.per_env).into_pyobject(py)?.into_any(),
-                this.seed.into_pyobject(py)?.into_any(),
-                pyo3::types::PyBool::new(py, this.parallel)
-                    .to_owned()
-                    .into_any(),
-            ],
-        )?;
+        let args = vec![
+            (this.envs, this.per_env).into_pyobject(py)?.into_any(),
+            this.seed.into_pyobject(py)?.into_any(),
+            pyo3::types::PyBool::new(py, this.parallel)
+                .to_owned()
+                .into_any(),
+        ];
         let seeds: Vec<u64> = this.joints.iter().map(SeaJoint::seed).collect();
         let mut states = Vec::with_capacity(this.n() * SeaJoint::STATE_LEN);
         let cmds = PyList::empty(py);
@@ -792,15 +768,12 @@ impl PyBank {
             states.extend(write_state_vec(j)?);
             cmds.append(command_to_py(py, j.command())?)?;
         }
-        let st = PyTuple::new(
-            py,
-            [
-                PyList::new(py, seeds)?.into_any(),
-                PyBytes::new(py, &state_to_bytes(&states)).into_any(),
-                cmds.into_any(),
-            ],
-        )?;
-        Ok((slf.get_type(), args, st))
+        let state = vec![
+            PyList::new(py, seeds)?.into_any(),
+            PyBytes::new(py, &state_to_bytes(&states)).into_any(),
+            cmds.into_any(),
+        ];
+        reduce_with_params(slf, &this.params, args, state)
     }
 
     fn __setstate__(&mut self, state: &Bound<'_, PyTuple>) -> PyResult<()> {

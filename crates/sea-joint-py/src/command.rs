@@ -70,11 +70,16 @@ fn class_name(c: &Command) -> &'static str {
 
 /// `repr` of a command: `Torque(torque_nm=1.5)`.
 pub(crate) fn command_repr(c: &Command) -> String {
-    let args: Vec<String> = fields(c)
+    fields_repr(class_name(c), &fields(c))
+}
+
+/// `repr` of a value class from its keyword arguments: `Name(field=1.5, other=0.0)`.
+pub(crate) fn fields_repr(class: &str, fields: &[(&str, f64)]) -> String {
+    let args: Vec<String> = fields
         .iter()
         .map(|(name, v)| format!("{name}={}", float_repr(*v)))
         .collect();
-    format!("{}({})", class_name(c), args.join(", "))
+    format!("{class}({})", args.join(", "))
 }
 
 /// A string as Python's `repr` writes it (single quotes).

@@ -8,7 +8,6 @@ use sea_joint::coupling::{Coupler, Coupling, DofInput, DofOutput, StepReport, St
 use sea_joint::SeaJoint;
 
 use crate::arrays::shape_str;
-use crate::command::float_repr;
 use crate::errors::{sea_err, value_err};
 use crate::joint::{array_like_vec, PyJoint};
 
@@ -16,7 +15,7 @@ use crate::joint::{array_like_vec, PyJoint};
 #[pyclass(name = "DofOutput", module = "sea_joint", frozen, eq)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PyDofOutput {
-    inner: DofOutput,
+    pub(crate) inner: DofOutput,
 }
 
 impl From<DofOutput> for PyDofOutput {
@@ -25,49 +24,23 @@ impl From<DofOutput> for PyDofOutput {
     }
 }
 
-#[pymethods]
-impl PyDofOutput {
-    /// The joint's mean torque over the step, N·m: apply it, held, over the whole step.
-    #[getter]
-    fn torque_nm(&self) -> f64 {
-        self.inner.torque_nm
-    }
-    /// The load angle the joint was stepped with, `q − h·q̇/2` (h = dt/substeps), rad.
-    #[getter]
-    fn load_angle_rad(&self) -> f64 {
-        self.inner.load_angle_rad
-    }
-    /// The load velocity the joint was stepped with (the predicted mean over the step), rad/s.
-    #[getter]
-    fn load_velocity_rad_s(&self) -> f64 {
-        self.inner.load_velocity_rad_s
-    }
-    /// `dt·(W·τ)` on this DOF: the velocity change the SEAs' torques cause over the step, rad/s.
-    #[getter]
-    fn own_dv_rad_s(&self) -> f64 {
-        self.inner.own_dv_rad_s
-    }
-
-    fn __repr__(&self) -> String {
-        let o = &self.inner;
-        format!(
-            "DofOutput(torque_nm={}, load_angle_rad={}, load_velocity_rad_s={}, own_dv_rad_s={})",
-            float_repr(o.torque_nm),
-            float_repr(o.load_angle_rad),
-            float_repr(o.load_velocity_rad_s),
-            float_repr(o.own_dv_rad_s)
-        )
+crate::view::field_view! {
+    PyDofOutput as "DofOutput" {
+        /// The joint's mean torque over the step, N·m: apply it, held, over the whole step.
+        torque_nm,
+        /// The load angle the joint was stepped with, `q − h·q̇/2` (h = dt/substeps), rad.
+        load_angle_rad,
+        /// The load velocity the joint was stepped with (the predicted mean over the step), rad/s.
+        load_velocity_rad_s,
+        /// `dt·(W·τ)` on this DOF: the velocity change the SEAs' torques cause over the step, rad/s.
+        own_dv_rad_s,
     }
 }
 
 fn report_dict<'py>(py: Python<'py>, r: &StepReport) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("predicted", r.predicted)?;
-    d.set_item("converged", r.converged)?;
-    d.set_item("iterations", r.iterations)?;
-    d.set_item("residual", r.residual)?;
-    d.set_item("unconverged", r.unconverged())?;
-    Ok(d)
+    crate::view::fields_dict!(py, r => {
+        predicted, converged, iterations, residual, unconverged = r.unconverged(),
+    })
 }
 
 /// The energy-consistent coupled step for several SEA joints on one articulated body, with

@@ -4,7 +4,9 @@ use numpy::{PyArray1, PyArrayLike1};
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyTuple, PyType};
 use sea_joint::coupling::{self, DofInput, StepSpec};
-use sea_joint::{EnergyLedger, JointEvents, JointReset, JointStats, LimitMonitor, SeaJoint};
+use sea_joint::{
+    ActuatorParams, EnergyLedger, JointEvents, JointReset, JointStats, LimitMonitor, SeaJoint,
+};
 
 use crate::command::{command_from_py, command_repr, command_to_py, float_repr};
 use crate::coupled::PyDofOutput;
@@ -66,6 +68,28 @@ pub(crate) fn state_from_bytes(bytes: &[u8]) -> PyResult<Vec<f64>> {
             f64::from_le_bytes(b)
         })
         .collect())
+}
+
+/// What `__reduce__` returns: the class, the arguments to call it with, and the argument of
+/// `__setstate__`.
+pub(crate) type Reduced<'py> = (Bound<'py, PyType>, Bound<'py, PyTuple>, Bound<'py, PyTuple>);
+
+/// `__reduce__` of an object that is remade as `cls(params, *args)` followed by
+/// `__setstate__(state)`.
+pub(crate) fn reduce_with_params<'py, T: pyo3::PyClass>(
+    slf: &Bound<'py, T>,
+    params: &ActuatorParams,
+    args: Vec<Bound<'py, PyAny>>,
+    state: Vec<Bound<'py, PyAny>>,
+) -> PyResult<Reduced<'py>> {
+    let py = slf.py();
+    let mut all = vec![Bound::new(py, PyParams::new(params.clone()))?.into_any()];
+    all.extend(args);
+    Ok((
+        slf.as_any().get_type(),
+        PyTuple::new(py, all)?,
+        PyTuple::new(py, state)?,
+    ))
 }
 
 /// A 1-D float64 array-like as a contiguous vector.
@@ -147,9 +171,8 @@ impl PyJoint {
         dv_other: f64,
         substeps: usize,
     ) -> PyResult<f64> {
-        Ok(self
-            .coupled(dt, q, qd, inv_inertia, dv_other, substeps)?
-            .torque_nm)
+        let full = self.step_coupled_full(dt, q, qd, inv_inertia, dv_other, substeps)?;
+        Ok(full.inner.torque_nm)
     }
 
     /// `step_coupled` returning the whole `DofOutput` (torque, the shifted angle and mean
@@ -164,14 +187,15 @@ impl PyJoint {
         dv_other: f64,
         substeps: usize,
     ) -> PyResult<PyDofOutput> {
-        Ok(PyDofOutput::from(self.coupled(
-            dt,
-            q,
-            qd,
-            inv_inertia,
-            dv_other,
-            substeps,
-        )?))
+        let dof = DofInput {
+            angle_rad: q,
+            velocity_rad_s: qd,
+            other_dv_rad_s: dv_other,
+        };
+        let spec = StepSpec { dt_s: dt, substeps };
+        coupling::step_one(&mut self.inner, spec, dof, inv_inertia)
+            .map(PyDofOutput::from)
+            .map_err(sea_err)
     }
 
     /// Places the load at `load_angle_rad` (rad) moving at `load_velocity_rad_s` (rad/s) and
@@ -231,23 +255,14 @@ impl PyJoint {
     }
 
     /// Pickles as `SeaJoint(params, seed)` followed by `__setstate__((state, command))`.
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyType>, Bound<'py, PyTuple>, Bound<'py, PyTuple>)> {
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Reduced<'py>> {
         let py = slf.py();
         let this = slf.borrow();
-        let params = Bound::new(py, PyParams::new(this.inner.params().clone()))?;
-        let args = PyTuple::new(
-            py,
-            [
-                params.into_any(),
-                this.inner.seed().into_pyobject(py)?.into_any(),
-            ],
-        )?;
-        let state = PyBytes::new(py, &state_to_bytes(&write_state_vec(&this.inner)?));
-        let cmd = command_to_py(py, this.inner.command())?;
-        let st = PyTuple::new(py, [state.into_any(), cmd])?;
-        Ok((slf.get_type(), args, st))
+        let j = &this.inner;
+        let seed = j.seed().into_pyobject(py)?.into_any();
+        let state = PyBytes::new(py, &state_to_bytes(&write_state_vec(j)?)).into_any();
+        let cmd = command_to_py(py, j.command())?;
+        reduce_with_params(slf, j.params(), vec![seed], vec![state, cmd])
     }
 
     fn __setstate__(&mut self, state: &Bound<'_, PyTuple>) -> PyResult<()> {
@@ -391,56 +406,12 @@ impl PyJoint {
     /// `load_acceleration_estimate_rad_s2`, `integral_nm`, `current_limited`, `pwm_duty`).
     #[getter]
     fn telemetry<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let t = self.inner.telemetry();
-        let d = PyDict::new(py);
-        d.set_item("tick", t.tick)?;
-        d.set_item("time_s", t.time_s)?;
-        d.set_item("desired_torque_nm", t.desired_torque_nm)?;
-        d.set_item("sensed_torque_nm", t.sensed_torque_nm)?;
-        d.set_item("sensed_torque_rate_nm_per_s", t.sensed_torque_rate_nm_per_s)?;
-        d.set_item("motor_torque_command_nm", t.motor_torque_command_nm)?;
-        d.set_item("current_command_a", t.current_command_a)?;
-        d.set_item(
-            "motor_velocity_estimate_rad_s",
-            t.motor_velocity_estimate_rad_s,
-        )?;
-        d.set_item("load_angle_estimate_rad", t.load_angle_estimate_rad)?;
-        d.set_item(
-            "load_velocity_estimate_rad_s",
-            t.load_velocity_estimate_rad_s,
-        )?;
-        d.set_item(
-            "load_acceleration_estimate_rad_s2",
-            t.load_acceleration_estimate_rad_s2,
-        )?;
-        d.set_item("integral_nm", t.integral_nm)?;
-        d.set_item("current_limited", t.current_limited)?;
-        d.set_item("pwm_duty", t.pwm_duty)?;
-        Ok(d)
-    }
-}
-
-impl PyJoint {
-    fn coupled(
-        &mut self,
-        dt: f64,
-        q: f64,
-        qd: f64,
-        inv_inertia: f64,
-        dv_other: f64,
-        substeps: usize,
-    ) -> PyResult<coupling::DofOutput> {
-        coupling::step_one(
-            &mut self.inner,
-            StepSpec { dt_s: dt, substeps },
-            DofInput {
-                angle_rad: q,
-                velocity_rad_s: qd,
-                other_dv_rad_s: dv_other,
-            },
-            inv_inertia,
-        )
-        .map_err(sea_err)
+        crate::view::fields_dict!(py, self.inner.telemetry() => {
+            tick, time_s, desired_torque_nm, sensed_torque_nm, sensed_torque_rate_nm_per_s,
+            motor_torque_command_nm, current_command_a, motor_velocity_estimate_rad_s,
+            load_angle_estimate_rad, load_velocity_estimate_rad_s,
+            load_acceleration_estimate_rad_s2, integral_nm, current_limited, pwm_duty,
+        })
     }
 }
 
@@ -476,15 +447,11 @@ pub(crate) fn events_dict<'py>(py: Python<'py>, e: &JointEvents) -> PyResult<Bou
 }
 
 pub(crate) fn stats_dict<'py>(py: Python<'py>, s: &JointStats) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("peak_spring_twist_rad", s.peak_spring_twist_rad)?;
-    d.set_item("peak_gearbox_torque_nm", s.peak_gearbox_torque_nm)?;
-    d.set_item("peak_current_a", s.peak_current_a)?;
-    d.set_item("gearbox_torque_sq_integral", s.gearbox_torque_sq_integral)?;
-    d.set_item("gearbox_rms_torque_nm", s.gearbox_rms_torque_nm())?;
-    d.set_item("time_s", s.time_s)?;
-    d.set_item("unresolved_events", s.unresolved_events)?;
-    Ok(d)
+    crate::view::fields_dict!(py, s => {
+        peak_spring_twist_rad, peak_gearbox_torque_nm, peak_current_a,
+        gearbox_torque_sq_integral, gearbox_rms_torque_nm = s.gearbox_rms_torque_nm(),
+        time_s, unresolved_events,
+    })
 }
 
 /// Cumulative energy flows of a joint since its last reset, J (immutable). With `motor_work`
@@ -496,43 +463,24 @@ pub struct PyEnergyLedger {
     inner: EnergyLedger,
 }
 
-#[pymethods]
-impl PyEnergyLedger {
-    /// Energy drawn from the supply (negative when regenerating), J.
-    #[getter]
-    fn electrical_input_j(&self) -> f64 {
-        self.inner.electrical_input_j
+crate::view::field_view! {
+    PyEnergyLedger as "EnergyLedger" {
+        /// Energy drawn from the supply (negative when regenerating), J.
+        electrical_input_j,
+        /// Electromagnetic work done on the rotor, J.
+        motor_work_j,
+        /// Resistive loss in the winding, J.
+        winding_loss_j,
+        /// Loss in the gear mesh, J.
+        gearbox_loss_j,
+        /// Motor-side friction loss, J.
+        friction_loss_j,
+        /// Loss in spring damping and hysteresis, J.
+        spring_loss_j,
+        /// Work done by the actuator on the load (positive: energy into the world), J.
+        load_work_j,
     }
-    /// Electromagnetic work done on the rotor, J.
-    #[getter]
-    fn motor_work_j(&self) -> f64 {
-        self.inner.motor_work_j
-    }
-    /// Resistive loss in the winding, J.
-    #[getter]
-    fn winding_loss_j(&self) -> f64 {
-        self.inner.winding_loss_j
-    }
-    /// Loss in the gear mesh, J.
-    #[getter]
-    fn gearbox_loss_j(&self) -> f64 {
-        self.inner.gearbox_loss_j
-    }
-    /// Motor-side friction loss, J.
-    #[getter]
-    fn friction_loss_j(&self) -> f64 {
-        self.inner.friction_loss_j
-    }
-    /// Loss in spring damping and hysteresis, J.
-    #[getter]
-    fn spring_loss_j(&self) -> f64 {
-        self.inner.spring_loss_j
-    }
-    /// Work done by the actuator on the load (positive: energy into the world), J.
-    #[getter]
-    fn load_work_j(&self) -> f64 {
-        self.inner.load_work_j
-    }
+
     /// Sum of all dissipation (winding, gearbox, friction, spring), J.
     #[getter]
     fn dissipated_j(&self) -> f64 {
@@ -541,30 +489,10 @@ impl PyEnergyLedger {
 
     /// The flows as a dict (field name → J).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let e = &self.inner;
         let d = PyDict::new(py);
-        d.set_item("electrical_input_j", e.electrical_input_j)?;
-        d.set_item("motor_work_j", e.motor_work_j)?;
-        d.set_item("winding_loss_j", e.winding_loss_j)?;
-        d.set_item("gearbox_loss_j", e.gearbox_loss_j)?;
-        d.set_item("friction_loss_j", e.friction_loss_j)?;
-        d.set_item("spring_loss_j", e.spring_loss_j)?;
-        d.set_item("load_work_j", e.load_work_j)?;
+        for (name, value) in self.fields() {
+            d.set_item(name, value)?;
+        }
         Ok(d)
-    }
-
-    fn __repr__(&self) -> String {
-        let e = &self.inner;
-        format!(
-            "EnergyLedger(electrical_input_j={}, motor_work_j={}, winding_loss_j={}, \
-             gearbox_loss_j={}, friction_loss_j={}, spring_loss_j={}, load_work_j={})",
-            float_repr(e.electrical_input_j),
-            float_repr(e.motor_work_j),
-            float_repr(e.winding_loss_j),
-            float_repr(e.gearbox_loss_j),
-            float_repr(e.friction_loss_j),
-            float_repr(e.spring_loss_j),
-            float_repr(e.load_work_j),
-        )
     }
 }

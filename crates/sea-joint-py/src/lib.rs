@@ -22,6 +22,7 @@ mod coupled;
 mod errors;
 mod joint;
 mod params;
+mod view;
 
 pub use errors::SeaError;
 
