@@ -1,10 +1,13 @@
 //! `/events` carries every limit monitor of `sea_joint::JointEvents` (it used to log four of
 //! the five, leaving out `gearbox_continuous`, and wrote "peak ratio 0.000" for both
-//! saturations, whose peak ratio is a flag's sentinel).
+//! saturations), each with its peak ratio, a physical one for the saturations too (their peak
+//! was once a flag's sentinel, 2.0, so for a while they logged their episode number instead).
 //!
 //! The full aluminium strike takes the shoulder's gearbox to 2.6 N·m (README), over its
 //! 1.8 N·m continuous and 2.4 N·m intermittent ratings, so both gearbox monitors must log an
-//! episode with a peak ratio above 1; no event may report a zero peak ratio.
+//! episode, and its joints' controllers ask for more than their current limits on the way
+//! (current saturation). Every event of a monitor reports the peak ratio it had when its
+//! episode began: above 1, since it was over its limit then.
 
 mod common;
 
@@ -39,26 +42,19 @@ fn every_monitor_reaches_the_log_with_a_real_detail() {
             .filter(|e| e["kind"] == kind)
             .collect::<Vec<_>>()
     };
-    for kind in ["gearbox_continuous", "gearbox_overload"] {
-        let found = of_kind(kind);
-        assert!(!found.is_empty(), "no {kind} event in {events:?}");
-        for e in found {
-            let detail = e["detail"].as_str().expect("detail");
-            let ratio: f64 = detail
-                .strip_prefix("peak ratio ")
-                .and_then(|r| r.parse().ok())
-                .unwrap_or_else(|| panic!("{kind}: detail {detail:?}"));
-            assert!(ratio > 1.0, "{kind}: {detail}");
-        }
+    for kind in [
+        "gearbox_continuous",
+        "gearbox_overload",
+        "current_saturation",
+    ] {
+        assert!(!of_kind(kind).is_empty(), "no {kind} event in {events:?}");
     }
-    for e in &events {
+    for e in events.iter().filter(|e| e["kind"] != "diverged") {
         let detail = e["detail"].as_str().expect("detail");
-        assert_ne!(detail, "peak ratio 0.000", "{e}");
-        if e["kind"]
-            .as_str()
-            .is_some_and(|k| k.ends_with("_saturation"))
-        {
-            assert!(detail.starts_with("episode "), "{e}");
-        }
+        let ratio: f64 = detail
+            .strip_prefix("peak ratio ")
+            .and_then(|r| r.parse().ok())
+            .unwrap_or_else(|| panic!("{e}: detail {detail:?}"));
+        assert!(ratio > 1.0, "{e}");
     }
 }

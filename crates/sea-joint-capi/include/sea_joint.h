@@ -377,11 +377,13 @@ typedef struct {
    */
   uint32_t gearbox_continuous_count;
   /**
-   * Controller ticks that started an episode of current-limit saturation.
+   * Episodes of current saturation: the controller's request clamped at the current limit,
+   * or (PWM drive) the winding current above it; one episode however long it lasts.
    */
   uint32_t current_saturation_count;
   /**
-   * Controller ticks that started an episode of supply-voltage saturation.
+   * Episodes of supply-voltage saturation: the PWM duty clamped, or (ideal current drive)
+   * the voltage the winding needs above the supply.
    */
   uint32_t voltage_saturation_count;
   /**

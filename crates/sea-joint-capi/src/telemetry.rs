@@ -74,9 +74,11 @@ pub struct SeaTelemetry {
     pub gearbox_overload_count: u32,
     /// Episodes of gearbox torque beyond its continuous rating.
     pub gearbox_continuous_count: u32,
-    /// Controller ticks that started an episode of current-limit saturation.
+    /// Episodes of current saturation: the controller's request clamped at the current limit,
+    /// or (PWM drive) the winding current above it; one episode however long it lasts.
     pub current_saturation_count: u32,
-    /// Controller ticks that started an episode of supply-voltage saturation.
+    /// Episodes of supply-voltage saturation: the PWM duty clamped, or (ideal current drive)
+    /// the voltage the winding needs above the supply.
     pub voltage_saturation_count: u32,
     /// Total time above the gearbox's intermittent rating, s.
     pub gearbox_overload_time_s: f64,

@@ -722,24 +722,16 @@ impl PyBank {
     }
 
     /// Peak ratios and episode counts of the limit monitors as a dict of `(envs, joints)`
-    /// arrays: `<monitor>_count` (uint32 as int64) and `<monitor>_peak_ratio`, for
-    /// `spring_yield`, `gearbox_overload`, `gearbox_continuous`, `current_saturation`,
-    /// `voltage_saturation`.
+    /// arrays: `<monitor>_count` (uint32 as int64) and `<monitor>_peak_ratio` (|quantity| /
+    /// limit; physical for the saturations too), for `spring_yield`, `gearbox_overload`,
+    /// `gearbox_continuous`, `current_saturation`, `voltage_saturation`.
     fn events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
-        type Pick = fn(&sea_joint::JointEvents) -> &sea_joint::LimitMonitor;
-        let monitors: [(&str, Pick); 5] = [
-            ("spring_yield", |e| &e.spring_yield),
-            ("gearbox_overload", |e| &e.gearbox_overload),
-            ("gearbox_continuous", |e| &e.gearbox_continuous),
-            ("current_saturation", |e| &e.current_saturation),
-            ("voltage_saturation", |e| &e.voltage_saturation),
-        ];
-        for (name, pick) in monitors {
+        for (k, (name, _)) in sea_joint::JointEvents::default().named().iter().enumerate() {
             let counts: Vec<i64> = self
                 .joints
                 .iter()
-                .map(|j| i64::from(pick(j.events()).count))
+                .map(|j| i64::from(j.events().named()[k].1.count))
                 .collect();
             d.set_item(
                 format!("{name}_count"),
@@ -747,7 +739,7 @@ impl PyBank {
             )?;
             d.set_item(
                 format!("{name}_peak_ratio"),
-                self.telemetry(py, |j| pick(j.events()).peak_ratio)?,
+                self.telemetry(py, |j| j.events().named()[k].1.peak_ratio)?,
             )?;
         }
         Ok(d)

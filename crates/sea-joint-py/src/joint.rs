@@ -369,8 +369,8 @@ impl PyJoint {
 
     /// Limit monitors as a dict: `spring_yield`, `gearbox_overload`, `gearbox_continuous`,
     /// `current_saturation`, `voltage_saturation`, each a dict with `count`, `first_time_s`
-    /// (s or None), `last_time_s` (s or None), `time_over_s` (s), `peak_ratio`, `peak_time_s`
-    /// (s) and `active`.
+    /// (s or None), `last_time_s` (s or None), `time_over_s` (s), `peak_ratio` (|quantity| /
+    /// limit; physical for the saturations too), `peak_time_s` (s) and `active`.
     #[getter]
     fn events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         events_dict(py, self.inner.events())
@@ -458,20 +458,9 @@ fn monitor_dict<'py>(py: Python<'py>, m: &LimitMonitor) -> PyResult<Bound<'py, P
 
 pub(crate) fn events_dict<'py>(py: Python<'py>, e: &JointEvents) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    d.set_item("spring_yield", monitor_dict(py, &e.spring_yield)?)?;
-    d.set_item("gearbox_overload", monitor_dict(py, &e.gearbox_overload)?)?;
-    d.set_item(
-        "gearbox_continuous",
-        monitor_dict(py, &e.gearbox_continuous)?,
-    )?;
-    d.set_item(
-        "current_saturation",
-        monitor_dict(py, &e.current_saturation)?,
-    )?;
-    d.set_item(
-        "voltage_saturation",
-        monitor_dict(py, &e.voltage_saturation)?,
-    )?;
+    for (name, m) in e.named() {
+        d.set_item(name, monitor_dict(py, m)?)?;
+    }
     Ok(d)
 }
 

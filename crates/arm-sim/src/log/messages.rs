@@ -88,7 +88,8 @@ pub struct Event {
     pub kind: String,
     /// The joint or surface concerned (empty for the run).
     pub source: String,
-    /// The monitored ratio or a message.
+    /// For a monitor, `peak ratio R`: the largest |quantity| / limit it has seen so far (above 1
+    /// once it has been over its limit); for `diverged`, a message.
     pub detail: String,
 }
 

@@ -61,9 +61,11 @@ pub struct JointMetrics {
     pub gearbox_rms_torque_nm: f64,
     /// RMS torque over the continuous rating.
     pub continuous_rating_ratio: f64,
-    /// Time at the current limit, s.
+    /// Time in current saturation (the request clamped at the current limit, or the winding
+    /// current above it), s.
     pub current_saturation_s: f64,
-    /// Time at the voltage limit, s.
+    /// Time in voltage saturation (controller ticks, one period each, whose drive needed more
+    /// than the supply voltage), s.
     pub voltage_saturation_s: f64,
     /// Passivity observer: work done on the world, J (accumulated).
     pub energy_to_world_j: f64,

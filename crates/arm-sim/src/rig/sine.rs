@@ -89,8 +89,10 @@ pub struct SineResult {
     pub shape_error: f64,
     /// Largest |output torque| over the measured periods, N·m.
     pub peak_torque_nm: f64,
-    /// Whether the motor's current limit clamped the command, or the current or the supply
-    /// voltage saturated, at any step of the measurement.
+    /// Whether the current or the supply voltage saturated at any moment of the measurement:
+    /// the joint's `current_saturation` monitor (the command clamped at the current limit, or
+    /// the winding current over it) or its `voltage_saturation` monitor spent time over the
+    /// limit then.
     pub saturated: bool,
 }
 
@@ -154,8 +156,17 @@ pub fn run_sine_with_trace(
         Vec::with_capacity(n),
     );
     let mut peak: f64 = 0.0;
-    let mut saturated = false;
+    // Time the joint has spent saturated so far, s; its growth over the measurement says
+    // whether it saturated then, even between two steps' ends.
+    let saturated_s = |rig: &RigWorld| {
+        let e = rig.sea().events();
+        e.current_saturation.time_over_s + e.voltage_saturation.time_over_s
+    };
+    let mut saturated_before = 0.0;
     for k in 0..settle_steps + measure_steps {
+        if k == settle_steps {
+            saturated_before = saturated_s(&rig);
+        }
         // The signals at the start of the step: the controller samples the command then.
         let t = k as f64 * dt;
         let (r, dr) = ramp(t, ramp_s);
@@ -212,12 +223,9 @@ pub fn run_sine_with_trace(
             angle.push(s.angle_rad);
             desired.push(desired_nm);
             peak = peak.max(s.torque_nm.abs());
-            let sea = rig.sea();
-            saturated |= sea.telemetry().current_limited
-                || sea.events().current_saturation.active
-                || sea.events().voltage_saturation.active;
         }
     }
+    let saturated = saturated_s(&rig) > saturated_before;
     let demean = |v: &mut Vec<f64>| {
         let m = v.iter().sum::<f64>() / v.len() as f64;
         v.iter_mut().for_each(|x| *x -= m);

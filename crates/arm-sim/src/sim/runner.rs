@@ -395,20 +395,15 @@ fn write_step(
             sensed_torque_nm: tel.sensed_torque_nm,
             motor_torque_command_nm: tel.motor_torque_command_nm,
         });
-        // Every monitor (`gearbox_continuous` was left out before). The saturations are flags
-        // whose peak ratio is a sentinel, so they report their episode, the others the ratio.
+        // Every monitor, each with its peak ratio so far (the saturations' is a physical
+        // ratio too, no longer a flag's sentinel).
         for (i, (kind, m)) in sea.events().named().into_iter().enumerate() {
             if m.count > event_counts[k][i] {
-                let detail = if kind.ends_with("_saturation") {
-                    format!("episode {}", m.count)
-                } else {
-                    format!("peak ratio {:.3}", m.peak_ratio)
-                };
                 let ev = Event {
                     time_s: t,
                     kind: kind.into(),
                     source: j.name.clone(),
-                    detail,
+                    detail: format!("peak ratio {:.3}", m.peak_ratio),
                 };
                 log.write(Topic::Events, step, &ev)?;
             }

@@ -298,7 +298,7 @@ class SeaJoint:
     @property
     def events(self) -> Dict[str, Dict[str, Any]]:
         """Limit monitors: name -> {count, first_time_s, last_time_s, time_over_s,
-        peak_ratio, peak_time_s, active}."""
+        peak_ratio (|quantity| / limit), peak_time_s, active}."""
     @property
     def stats(self) -> Dict[str, float]: ...
     @property

@@ -226,8 +226,17 @@ impl Controller {
         (self.next_vel_time - time_s).abs() <= 2.0 * self.vel_period + period
     }
 
-    /// One tick at time `t`: returns the desired winding current, A.
-    pub(crate) fn tick(&mut self, tick: u64, t: f64, r: &SensorReading, cmd: &Command) -> f64 {
+    /// One tick at time `t`: returns the desired winding current (after the current limit), A,
+    /// and the current asked for before that limit over the limit, `|u| / (N·Kt·I_max)`
+    /// ([`ControllerTelemetry::current_limited`] is the exact test `|u| > N·Kt·I_max`, which
+    /// this rounded quotient may miss right at the limit).
+    pub(crate) fn tick(
+        &mut self,
+        tick: u64,
+        t: f64,
+        r: &SensorReading,
+        cmd: &Command,
+    ) -> (f64, f64) {
         let period = self.p.period_s();
         // Encoder velocity by differencing at its own (slower) rate, held in between.
         let vel_updated = t + 1e-9 * period >= self.next_vel_time;
@@ -347,6 +356,6 @@ impl Controller {
         tel.motor_torque_command_nm = limited;
         tel.current_command_a = limited / self.torque_per_amp;
         self.telemetry = tel;
-        tel.current_command_a
+        (tel.current_command_a, u.abs() / self.torque_limit)
     }
 }

@@ -122,18 +122,22 @@ pub(crate) fn quantise(x: f64, full_scale: f64, bits: u32) -> f64 {
     (x / lsb).round().clamp(-half, half - 1.0) * lsb
 }
 
-/// Maps a desired current (already within the current limit) to the amplifier command.
+/// Maps a desired current (already within the current limit) to the amplifier command; with a
+/// PWM drive, also the voltage its feedforward asked for before the duty was clamped, V.
 pub(crate) fn drive_command(
     m: &MotorParams,
     i_desired: f64,
     omega_rotor_estimate: f64,
-) -> DriveCommand {
+) -> (DriveCommand, Option<f64>) {
     match m.drive {
-        DriveMode::IdealCurrent => DriveCommand {
-            output: DriveOutput::Current(i_desired),
-            voltage_saturated: false,
-            duty: 0.0,
-        },
+        DriveMode::IdealCurrent => (
+            DriveCommand {
+                output: DriveOutput::Current(i_desired),
+                voltage_saturated: false,
+                duty: 0.0,
+            },
+            None,
+        ),
         DriveMode::VoltageFeedforward {
             model_resistance_ohm,
             model_back_emf_v_s_per_rad,
@@ -148,11 +152,14 @@ pub(crate) fn drive_command(
             let saturated = raw > steps;
             let duty = raw.min(steps) / steps;
             let signed = if v < 0.0 { -duty } else { duty };
-            DriveCommand {
-                output: DriveOutput::Voltage(signed * m.supply_voltage_v),
-                voltage_saturated: saturated,
-                duty: signed,
-            }
+            (
+                DriveCommand {
+                    output: DriveOutput::Voltage(signed * m.supply_voltage_v),
+                    voltage_saturated: saturated,
+                    duty: signed,
+                },
+                Some(v),
+            )
         }
     }
 }

@@ -383,26 +383,32 @@ impl SeaJoint {
         let true_torque = self.mech.transmitted_torque(u, v_rel);
         let true_rate = self.mech.spring_torque_rate(u, v_rel);
         let reading = self.sensors.read(true_torque, true_rate, self.state.theta);
-        let i_des = self
-            .controller
-            .tick(self.next_tick, t, &reading, &self.command);
+        let (i_des, request_ratio) =
+            self.controller
+                .tick(self.next_tick, t, &reading, &self.command);
         self.desired_current = i_des;
         let omega_rotor_est = self.controller.telemetry.motor_velocity_estimate_rad_s * self.ratio;
-        let cmd = drive_command(&self.params.motor, i_des, omega_rotor_est);
+        let (cmd, feedforward_v) = drive_command(&self.params.motor, i_des, omega_rotor_est);
         self.controller.telemetry.pwm_duty = cmd.duty;
-        let tel = self.controller.telemetry;
-        self.events
-            .current_saturation
-            .observe_flag(tel.current_limited, t, self.period);
-        let v_needed = self
-            .winding
-            .voltage_for(i_des, self.state.omega * self.ratio);
-        let v_sat = cmd.voltage_saturated
-            || (matches!(cmd.output, DriveOutput::Current(_))
-                && v_needed.abs() > self.params.motor.supply_voltage_v);
-        self.events
-            .voltage_saturation
-            .observe_flag(v_sat, t, self.period);
+        // The request is held until the next tick: its crossing is read from the telemetry at
+        // each sub-step, its peak (the same all the while) is noted now (see `JointEvents`).
+        self.events.current_saturation.note_peak(request_ratio, t);
+        let supply = self.params.motor.supply_voltage_v;
+        let (v_demanded, v_sat) = match feedforward_v {
+            Some(v) => (v, cmd.voltage_saturated),
+            None => {
+                let v = self
+                    .winding
+                    .voltage_for(i_des, self.state.omega * self.ratio);
+                (v, v.abs() > supply)
+            }
+        };
+        self.events.voltage_saturation.observe_crossing(
+            v_demanded.abs() / supply,
+            v_sat,
+            t,
+            self.period,
+        );
         let delay = self.params.controller.computation_delay_s;
         if delay > 0.0 {
             self.pending = Some((t + delay, cmd));
@@ -477,12 +483,18 @@ impl SeaJoint {
             t_end,
             h,
         );
-        if matches!(self.drive.output, DriveOutput::Voltage(_)) {
-            let ratio = self.winding.current_a.abs() / p.motor.current_limit_a;
-            if ratio > 1.0 {
-                self.events.current_saturation.observe(ratio, t_end, h);
-            }
-        }
+        // The winding current only with a voltage drive: a current drive's is the clamped
+        // request, whose ratio the last tick noted.
+        let winding_ratio = match self.drive.output {
+            DriveOutput::Voltage(_) => self.winding.current_a.abs() / p.motor.current_limit_a,
+            DriveOutput::Current(_) => 0.0,
+        };
+        self.events.current_saturation.observe_crossing(
+            winding_ratio,
+            self.controller.telemetry.current_limited || winding_ratio > 1.0,
+            t_end,
+            h,
+        );
         let s = &mut self.stats;
         s.peak_spring_twist_rad = s.peak_spring_twist_rad.max(twist.abs());
         s.peak_gearbox_torque_nm = s.peak_gearbox_torque_nm.max(transmitted.abs());
