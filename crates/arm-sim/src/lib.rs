@@ -10,13 +10,17 @@
 //! - [`safety`]: the ISO/TS 15066 body model and injury measures (HIC).
 //! - [`rig`]: the virtual test rig of thesis 5.8 and the chapter 6 experiments (`arm-sim rig`).
 //! - [`table`], [`output`]: readable tables, and files written whole or not at all.
+//! - [`overrides`]: dotted-path overrides of TOML values (actuator overrides, sweep parameters).
+//! - [`input_error`]: which errors are the caller's input being wrong (the CLI's exit code 2).
 #![warn(missing_docs)]
 
 pub mod contact;
+pub mod input_error;
 pub mod log;
 pub mod metrics;
 pub mod model;
 pub mod output;
+pub mod overrides;
 pub mod plot;
 pub mod report;
 pub mod rig;

@@ -75,45 +75,11 @@ pub fn run(cli: Cli) -> anyhow::Result<u8> {
     }
 }
 
-/// Whether an error in the chain of `e` is the user's input being wrong.
+/// Whether an error in the chain of `e` is the user's input being wrong: a [`UsageError`], or a
+/// library error that says so ([`arm_sim::input_error`]).
 fn is_bad_input(e: &anyhow::Error) -> bool {
-    e.chain().any(|c| {
-        c.is::<UsageError>()
-            || c.is::<sea_joint::SeaError>()
-            || c.is::<sea_joint::ParamError>()
-            || c.is::<sea_joint::analysis::spring_design::SpringDesignError>()
-            || c.is::<arm_sim::scenario::ScenarioError>()
-            || c.is::<arm_sim::model::ModelError>()
-            || matches!(
-                c.downcast_ref::<arm_sim::sweep::SweepError>(),
-                Some(
-                    arm_sim::sweep::SweepError::Io { .. }
-                        | arm_sim::sweep::SweepError::Parse { .. }
-                        | arm_sim::sweep::SweepError::Invalid { .. }
-                        | arm_sim::sweep::SweepError::Row { .. }
-                        | arm_sim::sweep::SweepError::Shard(_)
-                )
-            )
-            || matches!(
-                c.downcast_ref::<arm_sim::rig::RigError>(),
-                Some(
-                    arm_sim::rig::RigError::Model(_)
-                        | arm_sim::rig::RigError::NotARig { .. }
-                        | arm_sim::rig::RigError::Actuator(_)
-                )
-            )
-            || matches!(
-                c.downcast_ref::<arm_sim::sim::SimError>(),
-                Some(
-                    arm_sim::sim::SimError::Scenario(_)
-                        | arm_sim::sim::SimError::Model(_)
-                        | arm_sim::sim::SimError::UnknownJoint { .. }
-                        | arm_sim::sim::SimError::Actuator { .. }
-                        | arm_sim::sim::SimError::Contact { .. }
-                        | arm_sim::sim::SimError::World { .. }
-                )
-            )
-    })
+    e.chain()
+        .any(|c| c.is::<UsageError>() || arm_sim::input_error::is_input_error(c))
 }
 
 /// The exit code for `e`: [`EXIT_BAD_INPUT`] when the input was wrong, else [`EXIT_FAILURE`].
@@ -150,5 +116,50 @@ pub(crate) fn positive_flag(flag: &str, value: f64) -> Result<f64, UsageError> {
         Err(UsageError(format!(
             "invalid value {value} for `{flag}`: must be finite and > 0"
         )))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use arm_sim::rig::experiments::Experiment;
+    use arm_sim::sim::Variant;
+
+    fn parse(args: &[&str]) -> Result<Command, clap::Error> {
+        Cli::try_parse_from([&["arm-sim"], args].concat()).map(|c| c.command)
+    }
+
+    #[test]
+    fn library_enums_are_the_command_line_values() {
+        for e in Experiment::ALL {
+            let Ok(Command::Rig(args)) = parse(&["rig", e.name()]) else {
+                panic!("`rig {}` parses", e.name());
+            };
+            assert_eq!(args.experiment.0, [e]);
+        }
+        let Ok(Command::Rig(args)) = parse(&["rig", "all"]) else {
+            panic!("`rig all` parses");
+        };
+        assert_eq!(args.experiment.0, Experiment::ALL);
+        assert!(parse(&["rig", "bogus"]).is_err());
+
+        let Ok(Command::Run(args)) = parse(&[
+            "run",
+            "s.toml",
+            "--baseline",
+            "stiff-open-loop",
+            "--baseline",
+            "stiff",
+        ]) else {
+            panic!("`run --baseline` parses");
+        };
+        assert_eq!(args.baseline, [Variant::StiffOpenLoop, Variant::Stiff]);
+        for v in &args.baseline {
+            assert!(parse(&["run", "s.toml", "--baseline", v.file_label()]).is_ok());
+        }
+        assert!(
+            parse(&["run", "s.toml", "--baseline", "sea"]).is_err(),
+            "the SEA run is always made; it is no baseline"
+        );
     }
 }

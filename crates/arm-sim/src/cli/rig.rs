@@ -6,6 +6,7 @@ use arm_sim::model::ArmModel;
 use arm_sim::output::{create_dir_all, write_file_atomically};
 use arm_sim::rig::experiments::{run_experiment, Experiment, RigContext};
 use arm_sim::rig::report::RigReport;
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, ValueEnum};
 use sea_joint::ActuatorParams;
 use std::io::IsTerminal;
@@ -25,31 +26,31 @@ fn default_model() -> PathBuf {
     }
 }
 
-/// Which experiment to run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum ExperimentArg {
-    /// 6.2: swept-sine motor torque, output clamped, fit of T_l/T_m.
-    IdentifyForce,
-    /// 6.2: motor unpowered, output moved by the position motor, fit of T_l/θ_l.
-    IdentifyImpedance,
-    /// 6.3–6.4: closed-loop force transfer and impedance, backlash on/off, with a torque bias.
-    ClosedLoop,
-    /// 6.5: closed-loop impedance for K_ff in {0, 0.27, 0.31, 0.54}.
-    Kff,
-    /// 6.6: square-wave and sine torque against aluminium and rubber, and with the shaft moving.
-    Contact,
-    /// 6.7: largest torque tracked within 10 % over the impedance plane, vs eq 4.4.
-    Limits,
-    /// Every experiment, one report.
-    All,
+/// The experiments one `arm-sim rig` runs: one, or every one for `all`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Experiments(pub Vec<Experiment>);
+
+/// The experiment argument's values: each [`Experiment`]'s own (its `ValueEnum`), and `all`.
+fn experiments() -> impl TypedValueParser<Value = Experiments> {
+    let all = PossibleValue::new("all").help("Every experiment, one report");
+    let values = Experiment::value_variants()
+        .iter()
+        .filter_map(ValueEnum::to_possible_value)
+        .chain([all]);
+    PossibleValuesParser::new(values).map(|name| {
+        Experiments(match <Experiment as ValueEnum>::from_str(&name, false) {
+            Ok(e) => vec![e],
+            Err(_) => Experiment::ALL.to_vec(), // `all`, the one other value
+        })
+    })
 }
 
 /// Arguments of `arm-sim rig`.
 #[derive(Debug, Args)]
 pub struct RigArgs {
     /// The experiment.
-    #[arg(value_enum)]
-    pub experiment: ExperimentArg,
+    #[arg(value_parser = experiments())]
+    pub experiment: Experiments,
     /// A named actuator preset (default: the rig model's own actuator table, williamson1995).
     #[arg(long, value_name = "NAME", conflicts_with = "actuator")]
     pub preset: Option<String>,
@@ -117,17 +118,8 @@ pub fn run_rig(args: &RigArgs) -> anyhow::Result<()> {
         progress: std::io::stderr().is_terminal(),
         limits_grid: args.grid,
     };
-    let experiments: Vec<Experiment> = match args.experiment {
-        ExperimentArg::IdentifyForce => vec![Experiment::IdentifyForce],
-        ExperimentArg::IdentifyImpedance => vec![Experiment::IdentifyImpedance],
-        ExperimentArg::ClosedLoop => vec![Experiment::ClosedLoop],
-        ExperimentArg::Kff => vec![Experiment::Kff],
-        ExperimentArg::Contact => vec![Experiment::Contact],
-        ExperimentArg::Limits => vec![Experiment::Limits],
-        ExperimentArg::All => Experiment::ALL.to_vec(),
-    };
     let mut outputs = Vec::new();
-    for e in experiments {
+    for &e in &args.experiment.0 {
         if ctx.progress {
             eprintln!("running {} ...", e.name());
         }

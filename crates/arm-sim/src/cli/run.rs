@@ -7,7 +7,7 @@ use arm_sim::output::{create_dir_all, write_file_atomically};
 use arm_sim::plot::{render_timeseries, Panel, TimePlot, TimeSeries};
 use arm_sim::scenario::load_scenario;
 use arm_sim::sim::{run, ArmWorld, RunOptions, RunResult, Variant};
-use clap::{Args, ValueEnum};
+use clap::Args;
 use std::path::{Path, PathBuf};
 
 /// Arguments of `arm-sim run`.
@@ -19,7 +19,7 @@ pub struct RunArgs {
     /// Also run a stiff baseline: `stiff` (same motors and gains, a load cell for the spring)
     /// or `stiff-open-loop` (the same without the torque servo). Repeat for both.
     #[arg(long, value_enum)]
-    pub baseline: Vec<Baseline>,
+    pub baseline: Vec<Variant>,
     /// Print the summary as JSON.
     #[arg(long)]
     pub json: bool,
@@ -37,15 +37,6 @@ pub struct RunArgs {
     /// (`NAME_VARIANT.mcap`) and the summary (`NAME.json`) into DIR.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-}
-
-/// Baselines.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Baseline {
-    /// The stiff actuator with the SEA's loop gains.
-    Stiff,
-    /// The stiff actuator with its torque servo off.
-    StiffOpenLoop,
 }
 
 /// What `run` prints and writes.
@@ -102,10 +93,7 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
             }
         };
         let mut variants = vec![Variant::Sea];
-        variants.extend(args.baseline.iter().map(|b| match b {
-            Baseline::Stiff => Variant::Stiff,
-            Baseline::StiffOpenLoop => Variant::StiffOpenLoop,
-        }));
+        variants.extend(&args.baseline);
         let mut results = Vec::new();
         for variant in variants {
             // With baselines, every variant steps at the comparison step (see `--compare-dt-s`).

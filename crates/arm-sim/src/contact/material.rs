@@ -1,5 +1,9 @@
-//! Surface materials: what a collider is made of as far as contact is concerned, and the two
-//! presets the scenarios start from (aluminium, rigid; a natural-rubber pad, compliant).
+//! Surface materials: what a collider is made of as far as contact is concerned, and the named
+//! materials a scenario can ask for (aluminium, rigid; a natural-rubber pad, compliant).
+//!
+//! The named materials are one table, [`MATERIALS`]: [`material`] looks a name up in it and
+//! [`MATERIAL_NAMES`] lists it, for the scenario loader's checks and messages. Adding a material
+//! is a constructor here and a row in that table; nothing else names materials.
 //!
 //! A [`MaterialKind::Rigid`] material is left to rapier's own (stiff) contact solver; only its
 //! friction and restitution matter, and [`Material::apply_to_collider`] hands them to rapier. A
@@ -54,6 +58,36 @@ pub struct Material {
     /// informational only, the restitution the damping was chosen to give at 1 m/s (the force law
     /// uses `damping`, never this).
     pub restitution: f64,
+}
+
+/// The constructor of a named material.
+pub type MakeMaterial = fn() -> Material;
+
+/// The named materials, in the order messages list them: a name and the constructor of the
+/// material it stands for (whose [`Material::name`] is that name).
+pub const MATERIALS: &[(&str, MakeMaterial)] = &[
+    ("aluminium", Material::aluminium),
+    ("rubber", Material::rubber),
+];
+
+/// Names accepted by [`material`], in the order of [`MATERIALS`].
+pub const MATERIAL_NAMES: &[&str] = &{
+    let mut names = [""; MATERIALS.len()];
+    let mut i = 0;
+    while i < names.len() {
+        names[i] = MATERIALS[i].0;
+        i += 1;
+    }
+    names
+};
+
+/// The named material `name` (one of [`MATERIAL_NAMES`]), or `None` for a name not in
+/// [`MATERIALS`].
+pub fn material(name: &str) -> Option<Material> {
+    MATERIALS
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, make)| make())
 }
 
 impl Material {
@@ -175,9 +209,15 @@ mod tests {
     use super::*;
 
     #[test]
-    fn presets_are_valid() {
-        assert_eq!(Material::aluminium().validate(""), Ok(()));
-        assert_eq!(Material::rubber().validate(""), Ok(()));
+    fn every_named_material_is_valid_and_carries_its_name() {
+        assert_eq!(MATERIAL_NAMES.len(), MATERIALS.len());
+        for name in MATERIAL_NAMES {
+            let m = material(name).expect("a listed name is in the table");
+            assert_eq!(m.name, *name);
+            assert_eq!(m.validate(name), Ok(()));
+        }
+        assert_eq!(material("rubber"), Some(Material::rubber()));
+        assert_eq!(material("steel"), None);
     }
 
     #[test]

@@ -18,7 +18,8 @@
 //! Units: SI throughout, `f64` on the project side; rapier's `f32` is converted explicitly at the
 //! boundary.
 //!
-//! - [`material`]: [`Material`], the aluminium and rubber presets and their sources.
+//! - [`material`](mod@material): [`Material`] and the named materials (aluminium, rubber), their
+//!   sources and their registry ([`MATERIAL_NAMES`]).
 //! - [`hunt_crossley`]: the force laws on their own.
 //! - [`hooks`]: the rapier hook.
 //! - [`compliant`]: the registry and the per-step forces.
@@ -41,6 +42,6 @@ pub use compliant::{
 };
 pub use error::ContactError;
 pub use hooks::{CompliantHooks, COMPLIANT_ACTIVE_HOOKS};
-pub use material::{Material, MaterialKind};
+pub use material::{material, Material, MaterialKind, MATERIAL_NAMES};
 pub use rigid_force::{rigid_contact_force, RigidContactForce};
 pub use world::ContactWorld;

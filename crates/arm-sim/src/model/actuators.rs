@@ -11,11 +11,14 @@
 //! # ... every field of ActuatorParams, as ActuatorParams::to_toml_string writes it
 //! ```
 //!
-//! Overrides are merged into the preset's own TOML form, table by table, so an override can
-//! replace a single number or a whole block; the merged table must still be an `ActuatorParams`
-//! (an unknown or misspelt field is an error) and must pass `ActuatorParams::validate`.
+//! Overrides are merged into the preset's own TOML form, table by table
+//! ([`crate::overrides::merge`]), so an override can replace a single number or a whole block;
+//! the merged table must still be an `ActuatorParams` (an unknown or misspelt field is an error)
+//! and must pass `ActuatorParams::validate`. A scenario's `arm.actuator_override` is laid over
+//! every joint's parameters the same way ([`apply_override`]).
 
 use super::error::ModelError;
+use crate::overrides::merge;
 use sea_joint::{preset, ActuatorParams, SeaError};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -123,14 +126,12 @@ fn resolve(path: &Path, joint: &str, entry: Entry) -> Result<ActuatorParams, Mod
                 bad_entry(format!("preset `{name}` cannot be written as TOML: {e}"))
             })?;
             if let Some(overrides) = entry.overrides {
-                merge(&mut table, overrides, "override", &bad_entry)?;
+                merge(&mut table, overrides, "override").map_err(|e| bad_entry(e.to_string()))?;
             }
             table
         }
     };
-    let params: ActuatorParams = table
-        .try_into()
-        .map_err(|e: toml::de::Error| bad_entry(format!("not an actuator description: {e}")))?;
+    let params = from_table(table).map_err(bad_entry)?;
     params
         .validate()
         .map_err(|source| ModelError::InvalidActuator {
@@ -149,68 +150,15 @@ pub fn apply_override(
     prefix: &str,
 ) -> Result<ActuatorParams, String> {
     let mut table = toml::Table::try_from(params).map_err(|e| e.to_string())?;
-    let bad = |m: String| ModelError::InvalidActuatorEntry {
-        path: PathBuf::new(),
-        joint: String::new(),
-        message: m,
-    };
-    merge(&mut table, overrides.clone(), prefix, &bad).map_err(|e| match e {
-        ModelError::InvalidActuatorEntry { message, .. } => message,
-        other => other.to_string(),
-    })?;
-    let p: ActuatorParams = table
-        .try_into()
-        .map_err(|e: toml::de::Error| format!("not an actuator description: {e}"))?;
+    merge(&mut table, overrides.clone(), prefix).map_err(|e| e.to_string())?;
+    let p = from_table(table)?;
     p.validate().map_err(|e| format!("{prefix}.{e}"))?;
     Ok(p)
 }
 
-/// Merges `overrides` into `base`, table by table. A key `base` lacks is an error naming its
-/// dotted path (`prefix.key`), as is replacing a table by a value or a value by a table.
-fn merge(
-    base: &mut toml::Table,
-    overrides: toml::Table,
-    prefix: &str,
-    bad_entry: &dyn Fn(String) -> ModelError,
-) -> Result<(), ModelError> {
-    for (key, value) in overrides {
-        let here = format!("{prefix}.{key}");
-        let Some(slot) = base.get_mut(&key) else {
-            let known: Vec<&str> = base.keys().map(String::as_str).collect();
-            return Err(bad_entry(format!(
-                "`{here}`: no such field (fields here: {})",
-                known.join(", ")
-            )));
-        };
-        match (slot, value) {
-            (toml::Value::Table(inner), toml::Value::Table(sub)) => {
-                // A tagged enum (the motor's `drive`) is replaced whole when its `kind` changes.
-                if sub.contains_key("kind") && inner.get("kind") != sub.get("kind") {
-                    *inner = sub;
-                } else {
-                    merge(inner, sub, &here, bad_entry)?;
-                }
-            }
-            (toml::Value::Table(_), v) => {
-                return Err(bad_entry(format!(
-                    "`{here}` is a table of fields; it cannot be replaced by the value {v}"
-                )))
-            }
-            (_, toml::Value::Table(_)) => {
-                return Err(bad_entry(format!(
-                    "`{here}` is a single value; it cannot be replaced by a table"
-                )))
-            }
-            (slot, v) => {
-                // Let an integer stand for a float (`stiffness = 60`), the way a reader expects.
-                *slot = match (&*slot, v) {
-                    (toml::Value::Float(_), toml::Value::Integer(i)) => {
-                        toml::Value::Float(i as f64)
-                    }
-                    (_, v) => v,
-                };
-            }
-        }
-    }
-    Ok(())
+/// Reads merged parameters back; the error says the table is not an `ActuatorParams`.
+fn from_table(table: toml::Table) -> Result<ActuatorParams, String> {
+    table
+        .try_into()
+        .map_err(|e: toml::de::Error| format!("not an actuator description: {e}"))
 }

@@ -174,3 +174,11 @@ pub enum ModelError {
         reason: String,
     },
 }
+
+/// Every model error is the model files' fault: an unreadable or malformed URDF or actuator
+/// table, a value out of range, a structure the simulation cannot drive.
+impl crate::input_error::InputError for ModelError {
+    fn is_input_error(&self) -> bool {
+        true
+    }
+}

@@ -101,6 +101,17 @@ pub enum RigError {
     },
 }
 
+/// The rig's model and actuator are the caller's input; the adapter, the surface, a command, a
+/// plot, a fit or a diverged run are failures of the experiment.
+impl crate::input_error::InputError for RigError {
+    fn is_input_error(&self) -> bool {
+        matches!(
+            self,
+            RigError::Model(_) | RigError::NotARig { .. } | RigError::Actuator(_)
+        )
+    }
+}
+
 impl From<RapierAdapterError> for RigError {
     fn from(e: RapierAdapterError) -> Self {
         RigError::Drive(Box::new(e))

@@ -36,6 +36,13 @@ pub enum ScenarioError {
     },
 }
 
+/// Every scenario error is the scenario file's fault.
+impl crate::input_error::InputError for ScenarioError {
+    fn is_input_error(&self) -> bool {
+        true
+    }
+}
+
 /// A scenario with its file's location, so relative paths can be resolved.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LoadedScenario {
@@ -180,16 +187,8 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
         }
         match &surf.material {
             MaterialSpec::Named(n) => {
-                if let Some(region) = n.strip_prefix("body:") {
-                    if let Err(e) = crate::safety::body::body_region(region) {
-                        return Err(bad(f("material"), n.clone(), &e.to_string()));
-                    }
-                } else if !matches!(n.as_str(), "aluminium" | "rubber") {
-                    return Err(bad(
-                        f("material"),
-                        n.clone(),
-                        "unknown material (known: aluminium, rubber, body:<region>, or a table)",
-                    ));
+                if let Err(reason) = surf.material.resolve() {
+                    return Err(bad(f("material"), n.clone(), &reason));
                 }
             }
             MaterialSpec::Custom(m) => {

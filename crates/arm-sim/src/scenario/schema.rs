@@ -4,6 +4,8 @@
 //! surfaces and free bodies it may hit, a timeline of joint commands, and the limits whose breach
 //! makes the run fail. Paths inside the file are relative to the file.
 
+use crate::contact::{material, Material, MaterialKind, MATERIAL_NAMES};
+use crate::safety::body::{body_region, BodyRegion};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -101,8 +103,9 @@ pub struct SurfaceSpec {
     /// Orientation as roll, pitch, yaw, rad.
     #[serde(default)]
     pub rpy_rad: [f64; 3],
-    /// Material: `"aluminium"`, `"rubber"`, `"body:<region>"` (an ISO/TS 15066 body region, see
-    /// `arm_sim::safety::body`), or a table with its own numbers.
+    /// Material: a named one (`"aluminium"`, `"rubber"`: [`crate::contact::MATERIAL_NAMES`]),
+    /// `"body:<region>"` (an ISO/TS 15066 body region, see [`crate::safety::body`]), or a table
+    /// with its own numbers.
     pub material: MaterialSpec,
     /// Fixed to the world (default) or a free body.
     #[serde(default)]
@@ -136,11 +139,35 @@ pub enum ShapeSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum MaterialSpec {
-    /// A built-in material: `aluminium` (rigid), `rubber` (compliant), or `body:<region>`, the
-    /// effective spring of an ISO/TS 15066 body region (compliant, linear).
+    /// A named material ([`crate::contact::MATERIAL_NAMES`]: `aluminium`, rigid; `rubber`,
+    /// compliant), or `body:<region>`, the effective spring of an ISO/TS 15066 body region
+    /// (compliant, linear).
     Named(String),
     /// A compliant material given by its numbers.
     Custom(CustomMaterial),
+}
+
+impl MaterialSpec {
+    /// The contact material this names or gives, with the body region of a `body:<region>`
+    /// name. A name that is neither a named material ([`crate::contact::material()`]) nor a body
+    /// region is refused; the reason lists the names there are.
+    pub fn resolve(&self) -> Result<(Material, Option<BodyRegion>), String> {
+        match self {
+            MaterialSpec::Named(name) => match name.strip_prefix("body:") {
+                Some(region) => {
+                    let region = body_region(region).map_err(|e| e.to_string())?;
+                    Ok((region.contact_material(), Some(region)))
+                }
+                None => material(name).map(|m| (m, None)).ok_or_else(|| {
+                    format!(
+                        "unknown material (known: {}, body:<region>, or a table)",
+                        MATERIAL_NAMES.join(", ")
+                    )
+                }),
+            },
+            MaterialSpec::Custom(c) => Ok((c.material(), None)),
+        }
+    }
 }
 
 /// A compliant material given by its numbers.
@@ -156,6 +183,22 @@ pub struct CustomMaterial {
     /// Coulomb friction coefficient.
     #[serde(default = "default_friction")]
     pub friction: f64,
+}
+
+impl CustomMaterial {
+    /// The compliant contact material of these numbers: linear (`n = 1`), restitution 0.5
+    /// (informational only for a compliant material).
+    pub fn material(&self) -> Material {
+        Material {
+            name: self.name.clone(),
+            kind: MaterialKind::Compliant,
+            stiffness_n_per_m: self.stiffness_n_per_m,
+            damping: self.damping,
+            exponent: 1.0,
+            friction: self.friction,
+            restitution: 0.5,
+        }
+    }
 }
 
 fn default_friction() -> f64 {

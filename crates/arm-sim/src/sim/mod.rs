@@ -69,6 +69,23 @@ pub enum SimError {
     Log(Box<crate::log::LogError>),
 }
 
+/// What the scenario says (its file, the arm model it names, its joints, actuators, surfaces,
+/// gravity and steps) is the caller's input; the drive, a refused command and the log are
+/// failures of the run.
+impl crate::input_error::InputError for SimError {
+    fn is_input_error(&self) -> bool {
+        matches!(
+            self,
+            SimError::Scenario(_)
+                | SimError::Model(_)
+                | SimError::UnknownJoint { .. }
+                | SimError::Actuator { .. }
+                | SimError::Contact { .. }
+                | SimError::World { .. }
+        )
+    }
+}
+
 // Boxed so that a `Result<_, SimError>` stays small on the run loop's path.
 impl From<crate::scenario::ScenarioError> for SimError {
     fn from(e: crate::scenario::ScenarioError) -> Self {

@@ -6,7 +6,7 @@ use crate::contact::{CompliantContacts, ContactWorld, Material, MaterialKind};
 use crate::model::actuators::apply_override;
 use crate::model::{stiff_baseline, stiff_open_loop_baseline, ArmModel, GravityTorques};
 use crate::safety::body::BodyRegion;
-use crate::scenario::{BodySpec, LoadedScenario, MaterialSpec, ShapeSpec, SurfaceSpec};
+use crate::scenario::{BodySpec, LoadedScenario, MaterialSpec, ShapeSpec};
 use rapier3d::dynamics::{
     JointAxis, MultibodyJointHandle, MultibodyJointSet, RigidBodyBuilder, RigidBodyHandle,
     RigidBodySet,
@@ -19,16 +19,22 @@ use sea_joint::SeaJoint;
 use serde::{Deserialize, Serialize};
 
 /// Which actuators drive the arm.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+///
+/// As a command-line value (`arm-sim run --baseline`) it names a baseline, so only the stiff
+/// variants are offered there: the SEA run is always made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum Variant {
     /// The series elastic actuators of the model's actuator table.
+    #[value(skip)]
     Sea,
     /// The same motors, gearboxes and gains with a stiff load cell in place of each spring
     /// ([`stiff_baseline`]).
+    #[value(help = "The stiff actuator with the SEA's loop gains")]
     Stiff,
     /// The stiff actuator with its torque servo off: desired torque fed forward to the current
     /// ([`stiff_open_loop_baseline`]).
+    #[value(help = "The stiff actuator with its torque servo off")]
     StiffOpenLoop,
 }
 
@@ -116,35 +122,6 @@ impl std::fmt::Debug for ArmWorld {
 pub fn pose(xyz: [f64; 3], rpy: [f64; 3]) -> Pose {
     let rot = Quat::from_euler(EulerRot::ZYX, rpy[2] as f32, rpy[1] as f32, rpy[0] as f32);
     Pose::from_parts(Vec3::new(xyz[0] as f32, xyz[1] as f32, xyz[2] as f32), rot)
-}
-
-/// The body region of a `body:<region>` material (validated when the scenario was loaded).
-fn region_of(s: &SurfaceSpec) -> Option<BodyRegion> {
-    match &s.material {
-        MaterialSpec::Named(n) => n
-            .strip_prefix("body:")
-            .and_then(|r| crate::safety::body::body_region(r).ok()),
-        MaterialSpec::Custom(_) => None,
-    }
-}
-
-fn material_of(s: &SurfaceSpec) -> Material {
-    if let Some(region) = region_of(s) {
-        return region.contact_material();
-    }
-    match &s.material {
-        MaterialSpec::Named(n) if n == "rubber" => Material::rubber(),
-        MaterialSpec::Named(_) => Material::aluminium(),
-        MaterialSpec::Custom(c) => Material {
-            name: c.name.clone(),
-            kind: MaterialKind::Compliant,
-            stiffness_n_per_m: c.stiffness_n_per_m,
-            damping: c.damping,
-            exponent: 1.0,
-            friction: c.friction,
-            restitution: 0.5,
-        },
-    }
 }
 
 impl ArmWorld {
@@ -293,9 +270,20 @@ impl ArmWorld {
         let mut contacts = CompliantContacts::new();
         contacts.use_forces_for(handles.links.iter().map(|(_, h)| *h));
         let mut surfaces = Vec::with_capacity(s.surfaces.len());
-        for spec in &s.surfaces {
+        for (i, spec) in s.surfaces.iter().enumerate() {
             let p = pose(spec.position_m, spec.rpy_rad);
-            let region = region_of(spec);
+            // Checked when the scenario was loaded; refused again here, never guessed.
+            let (material, region) = spec.material.resolve().map_err(|reason| {
+                SimError::from(crate::scenario::ScenarioError::Invalid {
+                    path: scenario.path.clone(),
+                    field: format!("surfaces[{i}] ({}).material", spec.name),
+                    value: match &spec.material {
+                        MaterialSpec::Named(name) => name.clone(),
+                        MaterialSpec::Custom(c) => c.name.clone(),
+                    },
+                    reason,
+                })
+            })?;
             let velocity = |v: [f64; 3]| Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32);
             let (rb, mass_kg) = match spec.body {
                 BodySpec::Fixed => (RigidBodyBuilder::fixed().pose(p).build(), None),
@@ -333,7 +321,6 @@ impl ArmWorld {
             if let Some(m) = mass_kg {
                 builder = builder.mass(m as f32);
             }
-            let material = material_of(spec);
             let mut collider = builder.build();
             material.apply_to_collider(&mut collider);
             let collider = colliders.insert_with_parent(collider, body, &mut bodies);

@@ -3,7 +3,6 @@
 //! from such a table (`arm-sim sweep`, `arm-sim sweep-merge`).
 
 pub mod envelope;
-pub mod path;
 pub mod plan;
 pub mod run;
 pub mod spec;

@@ -2,7 +2,8 @@
 //! order so that a row's id, and its parameters, do not depend on how the sweep is sharded or
 //! resumed; and the scenario of each row, built by overriding the base scenario's values.
 
-use super::spec::{Distribution, LoadedSweep, SweepError};
+use super::spec::{unknown_parameter, Distribution, LoadedSweep, SweepError};
+use crate::overrides::set;
 use crate::scenario::{validate, LoadedScenario, Scenario, ScenarioError};
 use crate::sim::Variant;
 
@@ -37,8 +38,6 @@ pub fn value_text(v: &toml::Value) -> String {
         other => other.to_string(),
     }
 }
-
-pub use super::path::{lookup, set};
 
 /// splitmix64: a seed per row from the sweep's seed and the row's draw index.
 fn splitmix(mut x: u64) -> u64 {
@@ -118,11 +117,11 @@ pub fn row_scenario(sweep: &LoadedSweep, row: &Row) -> Result<LoadedScenario, Sw
     };
     let mut value = sweep.scenario_toml.clone();
     for (path, v) in &row.params {
-        set(&mut value, path, v.clone()).map_err(|reason| SweepError::Invalid {
+        set(&mut value, path, v.clone()).map_err(|e| SweepError::Invalid {
             path: sweep.path.clone(),
             field: path.clone(),
             value: value_text(v),
-            reason,
+            reason: unknown_parameter(e),
         })?;
     }
     let scenario: Scenario = value.try_into().map_err(|e: toml::de::Error| {

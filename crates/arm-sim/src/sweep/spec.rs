@@ -20,6 +20,7 @@
 //! must exist there (so a misspelt path is an error, not a silently ignored key), and each value
 //! swept must make a valid scenario, which is checked for every row before anything runs.
 
+use crate::overrides::{lookup, OverrideError};
 use crate::sim::Variant;
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -79,6 +80,14 @@ pub enum SweepError {
     /// `--shard` out of range.
     #[error("invalid shard `{0}`: give I/N with 0 ≤ I < N")]
     Shard(String),
+}
+
+/// The sweep file, its rows and `--shard` are the caller's input; a results table that cannot
+/// be read or written is not.
+impl crate::input_error::InputError for SweepError {
+    fn is_input_error(&self) -> bool {
+        !matches!(self, SweepError::Table { .. })
+    }
 }
 
 /// A random parameter's distribution.
@@ -162,6 +171,11 @@ pub fn parse_variant(name: &str) -> Option<Variant> {
     }
 }
 
+/// Why a parameter path is refused: it names no value of the base scenario.
+pub(super) fn unknown_parameter(e: OverrideError) -> String {
+    format!("unknown parameter of the base scenario: {e}")
+}
+
 /// A sweep file with its location.
 #[derive(Debug, Clone)]
 pub struct LoadedSweep {
@@ -239,8 +253,13 @@ pub fn load_sweep(path: &Path) -> Result<LoadedSweep, SweepError> {
                 "empty range: give at least one value",
             ));
         }
-        super::path::lookup(&scenario_toml, name)
-            .map_err(|reason| bad(&format!("grid.\"{name}\""), name.clone(), &reason))?;
+        lookup(&scenario_toml, name).map_err(|e| {
+            bad(
+                &format!("grid.\"{name}\""),
+                name.clone(),
+                &unknown_parameter(e),
+            )
+        })?;
     }
     if let Some(r) = &sweep.random {
         if r.samples == 0 {
@@ -248,8 +267,8 @@ pub fn load_sweep(path: &Path) -> Result<LoadedSweep, SweepError> {
         }
         for (name, d) in &r.parameters {
             let field = format!("random.\"{name}\"");
-            super::path::lookup(&scenario_toml, name)
-                .map_err(|reason| bad(&field, name.clone(), &reason))?;
+            lookup(&scenario_toml, name)
+                .map_err(|e| bad(&field, name.clone(), &unknown_parameter(e)))?;
             if sweep.grid.contains_key(name) {
                 return Err(bad(&field, name.clone(), "is also a grid parameter"));
             }

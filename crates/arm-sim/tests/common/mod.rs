@@ -1,5 +1,6 @@
 //! Helpers shared by the CLI-process tests: run the built `arm-sim` binary, write actuator TOML
-//! files derived from the thesis preset, and check a failure is a clean bad-input exit.
+//! files derived from the thesis preset and scenarios derived from a shipped one, and check a
+//! failure is a clean bad-input exit.
 
 #![allow(dead_code)] // Each test file uses only some of these.
 
@@ -75,4 +76,17 @@ pub fn preset_with(dir: &Path, name: &str, dotted: &str, value: toml::Value) -> 
     let mut t = preset_table();
     set(&mut t, dotted, value);
     write(dir, name, &toml::to_string(&t).expect("serialise TOML"))
+}
+
+/// The text of the shipped scenario `scenarios/NAME.toml` with its URDF path made absolute, so a
+/// copy runs from any folder.
+pub fn shipped_scenario(name: &str) -> String {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let urdf = root.join("models/cog_arm.urdf");
+    std::fs::read_to_string(root.join(format!("scenarios/{name}.toml")))
+        .expect("a shipped scenario")
+        .replace(
+            "\"../models/cog_arm.urdf\"",
+            &format!("{:?}", urdf.display().to_string()),
+        )
 }

@@ -21,21 +21,21 @@ use sea_joint::params::DriveMode;
 use sea_joint::ActuatorParams;
 use serde::Serialize;
 
-/// The experiments, as `arm-sim rig` names them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+/// The experiments, as `arm-sim rig` names them (its argument's values, with `all`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum Experiment {
-    /// 6.2: `T_l/T_m` with the output clamped.
+    /// 6.2: swept-sine motor torque, output clamped, fit of T_l/T_m.
     IdentifyForce,
-    /// 6.2: `T_l/θ_l` with the motor unpowered.
+    /// 6.2: motor unpowered, output moved by the position motor, fit of T_l/θ_l.
     IdentifyImpedance,
-    /// 6.3–6.4: the closed torque loop's force transfer and impedance.
+    /// 6.3–6.4: closed-loop force transfer and impedance, backlash on/off, with a torque bias.
     ClosedLoop,
-    /// 6.5: the closed-loop impedance against `K_ff`.
+    /// 6.5: closed-loop impedance for K_ff in {0, 0.27, 0.31, 0.54}.
     Kff,
-    /// 6.6: torque commands in contact with aluminium and rubber.
+    /// 6.6: square-wave and sine torque against aluminium and rubber, and with the shaft moving.
     Contact,
-    /// 6.7: the largest torque tracked within 10 % over the impedance plane.
+    /// 6.7: largest torque tracked within 10 % over the impedance plane, vs eq 4.4.
     Limits,
 }
 
