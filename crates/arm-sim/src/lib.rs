@@ -12,13 +12,17 @@
 //! - [`summary`]: the metric table that the terminal table, the JSON and a sweep's CSV are made
 //!   from.
 //! - [`table`], [`output`]: readable tables, and files written whole or not at all.
+//! - [`overrides`]: dotted-path overrides of TOML values (actuator overrides, sweep parameters).
+//! - [`input_error`]: which errors are the caller's input being wrong (the CLI's exit code 2).
 #![warn(missing_docs)]
 
 pub mod contact;
+pub mod input_error;
 pub mod log;
 pub mod metrics;
 pub mod model;
 pub mod output;
+pub mod overrides;
 pub mod plot;
 pub mod report;
 pub mod rig;
