@@ -34,4 +34,4 @@ pub use joint::{
     SeaJoint, SensorReading, StateError, StepError,
 };
 pub use params::ActuatorParams;
-pub use preset::{preset, williamson1995, PRESET_NAMES};
+pub use preset::{preset, williamson1995, PRESETS, PRESET_NAMES};

@@ -3,18 +3,33 @@
 use crate::error::SeaError;
 use crate::params::*;
 
-/// Names accepted by [`preset`].
-pub const PRESET_NAMES: &[&str] = &["williamson1995"];
+/// Builds a preset's parameters.
+pub type MakePreset = fn() -> ActuatorParams;
+
+/// The named presets: adding one is its function here and a row in this table.
+pub const PRESETS: &[(&str, MakePreset)] = &[("williamson1995", williamson1995)];
+
+/// Names accepted by [`preset`], in the order of [`PRESETS`].
+pub const PRESET_NAMES: &[&str] = &{
+    let mut names = [""; PRESETS.len()];
+    let mut i = 0;
+    while i < names.len() {
+        names[i] = PRESETS[i].0;
+        i += 1;
+    }
+    names
+};
 
 /// Looks up a preset by name.
 pub fn preset(name: &str) -> Result<ActuatorParams, SeaError> {
-    match name {
-        "williamson1995" => Ok(williamson1995()),
-        _ => Err(SeaError::UnknownPreset {
+    PRESETS
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, make)| make())
+        .ok_or_else(|| SeaError::UnknownPreset {
             name: name.to_string(),
             known: PRESET_NAMES.join(", "),
-        }),
-    }
+        })
 }
 
 /// Back-EMF constant of the MicroMo 3557K, V·s/rad: 48 V over the no-load speed of 5200 rpm.
@@ -138,5 +153,21 @@ pub fn williamson1995() -> ActuatorParams {
         integrator: IntegratorParams {
             max_substep_s: 2.5e-4,
         },
+    }
+}
+
+#[cfg(test)]
+mod registry_tests {
+    use super::*;
+
+    #[test]
+    fn every_listed_preset_resolves_and_is_valid() {
+        assert_eq!(PRESET_NAMES.len(), PRESETS.len());
+        for name in PRESET_NAMES {
+            let p = preset(name).expect("a listed name is in the table");
+            p.validate().expect("a preset is valid");
+        }
+        let err = preset("nonesuch").expect_err("unknown");
+        assert!(err.to_string().contains("williamson1995"), "{err}");
     }
 }
