@@ -209,13 +209,7 @@ pub fn render_bode(plot: &BodePlot) -> Result<String, PlotError> {
                 .draw_series(ph_runs.into_iter().map(|run| PathElement::new(run, style)))
                 .map_err(|e| PlotError::draw(title, e))?;
         }
-        mag.configure_series_labels()
-            .label_font(("sans-serif", 14))
-            .position(plot.legend.position())
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(|e| PlotError::draw(title, e))?;
+        super::draw_legend(&mut mag, plot.legend.position(), Some(14), title)?;
         root.present().map_err(|e| PlotError::draw(title, e))?;
     }
     Ok(svg)

@@ -14,6 +14,31 @@ pub use heatmap::{render_heatmap, HeatMap, Marker};
 pub use scatter::{render_xy, HLine, XyPlot, XySeries};
 pub use timeseries::{render_timeseries, Panel, TimePlot, TimeSeries};
 
+/// Draws the chart's legend at `position` on a light box, its labels in `font_px` (plotters'
+/// default size when `None`).
+pub(crate) fn draw_legend<'a, DB, CT>(
+    chart: &mut plotters::chart::ChartContext<'a, DB, CT>,
+    position: plotters::chart::SeriesLabelPosition,
+    font_px: Option<u32>,
+    title: &str,
+) -> Result<(), PlotError>
+where
+    DB: plotters::prelude::DrawingBackend + 'a,
+    CT: plotters::coord::CoordTranslate,
+{
+    use plotters::style::{Color, BLACK, WHITE};
+    let mut legend = chart.configure_series_labels();
+    if let Some(px) = font_px {
+        legend.label_font(("sans-serif", px));
+    }
+    legend
+        .position(position)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| PlotError::draw(title, e))
+}
+
 /// Why a plot could not be drawn.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PlotError {

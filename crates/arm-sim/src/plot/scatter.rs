@@ -115,13 +115,7 @@ pub fn render_xy(plot: &XyPlot) -> Result<String, PlotError> {
                 .label(h.label.as_str())
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(|e| PlotError::draw(title, e))?;
+        super::draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, None, title)?;
         root.present().map_err(|e| PlotError::draw(title, e))?;
     }
     Ok(svg)

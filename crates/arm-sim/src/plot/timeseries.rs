@@ -132,13 +132,7 @@ pub fn render_timeseries(plot: &TimePlot) -> Result<String, PlotError> {
                         PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
                     });
             }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .position(SeriesLabelPosition::UpperRight)
-                .draw()
-                .map_err(|e| PlotError::draw(title, e))?;
+            super::draw_legend(&mut chart, SeriesLabelPosition::UpperRight, None, title)?;
         }
         root.present().map_err(|e| PlotError::draw(title, e))?;
     }
