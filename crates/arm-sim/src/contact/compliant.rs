@@ -7,7 +7,7 @@
 
 use super::error::ContactError;
 use super::forces::{pair_forces, Wrench};
-use super::held::{HeldRecord, HeldSolver, HeldStep};
+use super::held::{HeldSolver, HeldStep};
 use super::hooks::{CompliantHooks, COMPLIANT_ACTIVE_HOOKS};
 use super::hunt_crossley::ContactLaw;
 use super::material::{Material, MaterialKind};
@@ -74,7 +74,7 @@ pub struct CompliantContacts {
     surfaces: Vec<SurfaceEntry>,
     friction_regularisation_m_s: f64,
     participation_gap_m: f64,
-    pairs: Vec<PairCache<HeldRecord>>,
+    pairs: Vec<PairCache>,
     broad_phase: BroadPhase,
     points: Vec<ContactPoint>,
     wrenches: Vec<Wrench>,
@@ -288,7 +288,7 @@ impl CompliantContacts {
     pub fn forget_motion(&mut self) {
         self.motion.forget();
         for p in &mut self.pairs {
-            p.record = None;
+            p.history = None;
         }
     }
 
@@ -384,7 +384,7 @@ impl CompliantContacts {
                     continue;
                 }
                 if !self.points.iter().any(|p| p.depth_m > 0.0) {
-                    cache.record = None;
+                    cache.history = None;
                     continue;
                 }
                 let law = match other_surface {
@@ -399,7 +399,7 @@ impl CompliantContacts {
                 if held && dt_valid {
                     self.held_solver.apply(
                         &mut self.points,
-                        &mut cache.record,
+                        &mut cache.history,
                         &HeldStep {
                             call: self.calls,
                             law: &law,
@@ -413,7 +413,7 @@ impl CompliantContacts {
                         },
                     );
                 } else {
-                    cache.record = None;
+                    cache.history = None;
                 }
 
                 let sample = pair_forces(

@@ -16,20 +16,7 @@ use super::link_mass::LinkInverseMass;
 use super::pairs::{BodyRef, ContactPoint};
 use rapier3d::dynamics::{MultibodyJointSet, RigidBodyHandle, RigidBodySet};
 use rapier3d::glamx::DVec3;
-
-/// What a held pair remembers of its last step, to tell the velocity change its own force
-/// caused from the one everything else caused (gravity, joint torques, other contacts).
-#[derive(Debug, Clone, Copy)]
-pub(super) struct HeldRecord {
-    /// Separation velocity at the pair's centre at the start of that step, m/s.
-    normal_velocity: f64,
-    /// The change of it the pair's own force was predicted to cause over the step, m/s.
-    own_dv: f64,
-    /// The step, s.
-    dt: f64,
-    /// The [`CompliantContacts::apply_forces`](super::CompliantContacts::apply_forces) call it was made in.
-    call: u64,
-}
+use sea_joint::coupling::OtherForces;
 
 /// Buffers of the implicit midpoint of held pairs, reused from pair to pair.
 #[derive(Debug, Clone, Default)]
@@ -62,23 +49,25 @@ pub(super) struct HeldStep<'a> {
 impl HeldSolver {
     /// Moves a held pair's `points` to the middle of the coming step under their own force and
     /// everything else's, by the implicit midpoint rule (`super::implicit`), and updates the
-    /// pair's `record`.
+    /// pair's `history`: the number of the call it last stepped in, and what it learnt there of
+    /// the other forces (gravity, joint torques, other contacts) at the pair's centre.
     ///
     /// rapier's sub-steps are trapezoidal in the coordinate shifted back by half a sub-step at
     /// the current velocity (as in `sea_joint::rapier`), so the points' normal rates are taken
     /// current (a link's from the multibody's generalised velocities) and their depths in that
     /// coordinate. The velocity change due to other forces over the step is the last step's
-    /// measured change less what the pair's own force was predicted to do. Where the coupling
+    /// measured change less what the pair's own force was predicted to do
+    /// ([`OtherForces`], as the SEA drive learns it), from the call just before only. Where the coupling
     /// cannot be had (a link's multibody before its first step, more than [`MAX_POINTS`]
     /// points) the pair's own force stays at the explicit midpoint.
     pub(super) fn apply(
         &mut self,
         points: &mut [ContactPoint],
-        record: &mut Option<HeldRecord>,
+        history: &mut Option<(u64, OtherForces)>,
         step: &HeldStep<'_>,
     ) {
         let HeldStep {
-            call: _,
+            call,
             law,
             force_bodies,
             band_m,
@@ -172,14 +161,9 @@ impl HeldSolver {
             }
         };
         let v_centre = centre(&mut points.iter().map(|p| p.relative_velocity.dot(p.normal)));
-        let other_dv = record.filter(|r| r.call + 1 == step.call).map_or(0.0, |r| {
-            let dv = (v_centre - r.normal_velocity - r.own_dv) * (dt / r.dt);
-            if dv.is_finite() {
-                dv
-            } else {
-                0.0
-            }
-        });
+        let other_dv = history
+            .filter(|&(last, _)| last + 1 == call)
+            .map_or(0.0, |(_, learnt)| learnt.estimate(v_centre, dt));
 
         self.shifts.clear();
         self.shifts.resize(n, 0.0);
@@ -219,12 +203,13 @@ impl HeldSolver {
             p.relative_velocity += (now - mean_rate) * p.normal;
         }
         // Without a solved own share (or a centre) the next step could not tell the pair's own
-        // velocity change from the rest's: remember nothing.
-        *record = (coupled && weight > 0.0).then_some(HeldRecord {
-            normal_velocity: v_centre,
-            own_dv: 2.0 * own_shift,
+        // velocity change from the rest's: it learns nothing.
+        let mut learnt = OtherForces::new();
+        learnt.record(
+            v_centre,
             dt,
-            call: step.call,
-        });
+            (coupled && weight > 0.0).then_some(2.0 * own_shift),
+        );
+        *history = Some((call, learnt));
     }
 }

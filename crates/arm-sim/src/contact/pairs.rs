@@ -23,6 +23,7 @@ use rapier3d::parry::query::{
     ContactManifold, ContactManifoldsWorkspace, DefaultQueryDispatcher, PersistentQueryDispatcher,
 };
 use rapier3d::parry::utils::PoseOpt;
+use sea_joint::coupling::OtherForces;
 
 /// One manifold point of the pair being processed (penetrating, or within the participation
 /// band), f64, world frame.
@@ -150,16 +151,17 @@ pub(super) fn body_of<'a>(co: &Collider, bodies: &'a RigidBodySet) -> BodyRef<'a
 
 /// Parry's persistent contact state for one (surface, other) pair, kept across steps so that
 /// composite shapes (meshes) reuse their workspace and no pair reallocates once warmed up.
-pub(super) struct PairCache<R> {
+pub(super) struct PairCache {
     pub(super) surface: ColliderHandle,
     pub(super) other: ColliderHandle,
     manifolds: Vec<ContactManifold<(), ()>>,
     workspace: Option<ContactManifoldsWorkspace>,
-    /// What the force pass remembers of the pair's last step (for held pairs).
-    pub(super) record: Option<R>,
+    /// For a held pair (`super::held`): the number of the force pass it last stepped in, and
+    /// the other forces' velocity change at its centre learnt from that step.
+    pub(super) history: Option<(u64, OtherForces)>,
 }
 
-impl<R> PairCache<R> {
+impl PairCache {
     /// A pair met for the first time.
     pub(super) fn new(surface: ColliderHandle, other: ColliderHandle) -> Self {
         Self {
@@ -167,7 +169,7 @@ impl<R> PairCache<R> {
             other,
             manifolds: Vec::new(),
             workspace: None,
-            record: None,
+            history: None,
         }
     }
 
