@@ -48,6 +48,8 @@ struct Run {
     max_speed: f64,
     /// Times the link velocity changed sign, s.
     reversals: Vec<f64>,
+    /// The drive's `(prediction_fallbacks, prediction_unconverged)`.
+    counters: (u64, u64),
 }
 
 fn passive(stiffness_factor: f64, backlash: bool) -> ActuatorParams {
@@ -61,6 +63,20 @@ fn passive(stiffness_factor: f64, backlash: bool) -> ActuatorParams {
 }
 
 fn oscillate(params: ActuatorParams, coupling: Coupling, seconds: f64) -> Run {
+    let run = oscillate_with(params, coupling, seconds, |_, _| {});
+    // No fallback; backlash band crossings included, every prediction converges.
+    assert_eq!(run.counters, (0, 0));
+    run
+}
+
+/// [`oscillate`], with `setup` run on the rig and the drive after attaching, and the drive's
+/// counters returned rather than checked.
+fn oscillate_with(
+    params: ActuatorParams,
+    coupling: Coupling,
+    seconds: f64,
+    setup: impl FnOnce(&mut SingleLinkRig, &mut SeaDrive),
+) -> Run {
     let half_band = 0.5 * params.gearbox.backlash_rad;
     let mut sea = SeaJoint::new(params).expect("valid params");
     sea.reset(0.0, 0.0, TWIST + half_band, 0.0).expect("finite");
@@ -78,6 +94,7 @@ fn oscillate(params: ActuatorParams, coupling: Coupling, seconds: f64) -> Run {
             sea,
         )
         .expect("attach");
+    setup(&mut rig, &mut drive);
     let j = f64::from(LINK_INERTIA);
     let energy = |rig: &SingleLinkRig, drive: &SeaDrive| {
         let w = rig.velocity_rad_s();
@@ -89,6 +106,7 @@ fn oscillate(params: ActuatorParams, coupling: Coupling, seconds: f64) -> Run {
         max_drift: 0.0,
         max_speed: 0.0,
         reversals: Vec::new(),
+        counters: (0, 0),
     };
     let steps = (seconds / 1e-3).round() as usize;
     let mut prev_w = 0.0;
@@ -106,9 +124,7 @@ fn oscillate(params: ActuatorParams, coupling: Coupling, seconds: f64) -> Run {
         }
         prev_w = w;
     }
-    assert_eq!(drive.prediction_fallbacks(), 0);
-    // Backlash band crossings included, every prediction converges.
-    assert_eq!(drive.prediction_unconverged(), 0);
+    run.counters = (drive.prediction_fallbacks(), drive.prediction_unconverged());
     run
 }
 
@@ -158,6 +174,41 @@ fn spring_200x_stiffer_stays_bounded() {
         "regression bound, got {:.3e}",
         run.max_drift
     );
+}
+
+#[test]
+fn a_body_asking_for_more_substeps_sets_the_drives_count() {
+    // A free body elsewhere in the scene asks for 4 more sub-steps: rapier then takes 8 for the
+    // whole scene (one solve group with multibodies), and the drive counts them
+    // (`solver_substeps`). Told the 4 the link alone would give, it drifts more.
+    let busier = |rig: &mut SingleLinkRig| {
+        rig.world.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(Vector::new(10.0, 0.0, 0.0))
+                .additional_mass(1.0)
+                .can_sleep(false)
+                .additional_solver_iterations(4),
+        );
+    };
+    let counted = oscillate_with(passive(200.0, true), Coupling::Implicit, 2.0, |rig, _| {
+        busier(rig)
+    });
+    let told_four = oscillate_with(
+        passive(200.0, true),
+        Coupling::Implicit,
+        2.0,
+        |rig, drive| {
+            busier(rig);
+            drive.set_substeps(Some(4));
+        },
+    );
+    println!(
+        "200x spring, 2 s, 8 rapier sub-steps: max |drift| {:.3e} counted, {:.3e} told 4",
+        counted.max_drift, told_four.max_drift
+    );
+    assert_eq!(counted.counters, (0, 0));
+    assert!(counted.max_drift < 1e-4, "got {:.3e}", counted.max_drift);
+    assert!(told_four.max_drift > 10.0 * counted.max_drift);
 }
 
 #[test]

@@ -16,6 +16,7 @@ use super::pairs::{admissible, body_of, BroadPhase, ContactPoint, PairCache};
 use super::surfaces::SurfaceEntry;
 use rapier3d::dynamics::{IntegrationParameters, MultibodyJointSet, RigidBodyHandle, RigidBodySet};
 use rapier3d::geometry::{ColliderHandle, ColliderSet};
+use sea_joint::rapier::solver_substeps;
 
 /// Default width of the band over which a manifold point that lifts off stops counting towards
 /// the per-point stiffness `k/N_eff`, m (see the module documentation). Wide against the
@@ -301,8 +302,8 @@ impl CompliantContacts {
     /// friction acts as a dashpot `μ·F_n/ε` near zero slip, far too stiff for an explicit step
     /// at rest otherwise). A `dt` that is not finite and positive applies nothing (the contacts
     /// are still computed and returned, with no friction). Its sub-step count
-    /// (`num_solver_iterations`) sets the coordinate the held forces on multibody links are
-    /// evaluated in; `multibody_joints` gives those links' velocities and mass matrices.
+    /// (`sea_joint::rapier::solver_substeps` of it and `bodies`, the count the SEA drive uses)
+    /// sets the coordinate the held forces on multibody links are evaluated in; `multibody_joints` gives those links' velocities and mass matrices.
     ///
     /// A pair is considered when: both colliders are enabled and not sensors, they are on
     /// different bodies, at least one body is dynamic, their collision and solver groups allow
@@ -319,7 +320,8 @@ impl CompliantContacts {
         multibody_joints: &MultibodyJointSet,
     ) -> &[ContactSample] {
         let dt = f64::from(params.dt);
-        let substeps = params.num_solver_iterations.max(1);
+        // rapier's sub-steps, counted as the SEA drive counts them.
+        let substeps = solver_substeps(params, bodies.iter().map(|(_, rb)| rb));
         self.samples.clear();
         self.wrenches.clear();
         self.unsupported.clear();

@@ -40,6 +40,7 @@ pub(super) struct HeldStep<'a> {
     pub(super) force_bodies: &'a [RigidBodyHandle],
     pub(super) band_m: f64,
     pub(super) dt: f64,
+    /// rapier's sub-steps this step (`sea_joint::rapier::solver_substeps`).
     pub(super) substeps: usize,
     pub(super) multibody_joints: &'a MultibodyJointSet,
     pub(super) bodies: &'a RigidBodySet,
@@ -78,15 +79,7 @@ impl HeldSolver {
             pair,
         } = *step;
         let [body_s, body_o] = pair;
-        // As the SEA coupling counts them: rapier's sub-steps plus the most extra iterations a
-        // body of the pair asks for (an island's bodies all take its largest).
-        let extra = pair
-            .iter()
-            .flatten()
-            .map(|(rb, _)| rb.additional_solver_iterations())
-            .max()
-            .unwrap_or(0);
-        let h = dt / (substeps + extra) as f64;
+        let h = dt / substeps as f64;
         // Each body's share of the points' separation velocities and, for up to MAX_POINTS
         // points, of their coupling; a link's rows are computed once for both.
         let n = points.len();

@@ -8,11 +8,13 @@ mod links;
 mod mass;
 mod rig;
 mod step;
+mod substeps;
 
 pub use crate::coupling::Coupling;
 pub use attachment::{AttachOptions, Attachment, AttachmentId};
 pub use error::RapierAdapterError;
 pub use rig::SingleLinkRig;
+pub use substeps::solver_substeps;
 
 use crate::coupling::OtherForces;
 use crate::SeaJoint;
@@ -41,7 +43,7 @@ impl SeaDrive {
     }
 
     /// Overrides the number of rapier sub-steps per step the coupling assumes (see the module
-    /// docs); `None` reads it from the `IntegrationParameters` and the links.
+    /// docs); `None` takes [`solver_substeps`] of the `IntegrationParameters` and the bodies.
     pub fn set_substeps(&mut self, substeps: Option<usize>) {
         self.substeps = substeps.map(|n| n.max(1));
     }
@@ -333,6 +335,9 @@ impl SeaDrive {
                 }
             }
         }
+        // One count for every multibody of the step (see `substeps`).
+        let step_substeps =
+            substeps.unwrap_or_else(|| solver_substeps(params, bodies.iter().map(|(_, rb)| rb)));
         scratch.done.clear();
         scratch.done.resize(attachments.len(), false);
         for first in 0..attachments.len() {
@@ -360,8 +365,7 @@ impl SeaDrive {
             };
             let settings = StepSettings {
                 dt,
-                substeps: *substeps,
-                num_solver_iterations: params.num_solver_iterations,
+                substeps: step_substeps,
                 coupling: *coupling,
             };
             drive_multibody(attachments, scratch, &settings, counters, mb, bodies)?;

@@ -56,8 +56,8 @@ impl JointSlots for GroupSlots<'_> {
 #[derive(Debug, Clone, Copy)]
 pub(super) struct StepSettings {
     pub(super) dt: f64,
-    pub(super) substeps: Option<usize>,
-    pub(super) num_solver_iterations: usize,
+    /// rapier's sub-steps per step ([`super::solver_substeps`], or the drive's override).
+    pub(super) substeps: usize,
     pub(super) coupling: Coupling,
 }
 
@@ -81,23 +81,12 @@ pub(super) fn drive_multibody(
     let StepSettings {
         dt,
         substeps,
-        num_solver_iterations,
         coupling,
     } = *settings;
     check_link_bodies(mb, bodies, &attachments[scratch.group[0]].name)?;
     // The pipeline does this at the start of its step too; here it settles the root and makes
     // the poses and body jacobians current.
     mb.forward_kinematics(bodies, true);
-
-    let substeps = substeps.unwrap_or_else(|| {
-        let extra = mb
-            .links()
-            .filter_map(|l| bodies.get(l.rigid_body_handle()))
-            .map(|rb| rb.additional_solver_iterations())
-            .max()
-            .unwrap_or(0);
-        num_solver_iterations.max(1) + extra
-    });
 
     let nr = reduced_numbering(mb, &mut scratch.reduced);
     assemble_mass(mb, bodies, &scratch.reduced, nr, &mut scratch.mass);
