@@ -13,12 +13,17 @@
 //!   `δ̂` the depth in the coordinate rapier's sub-steps are trapezoidal in (half a sub-step back
 //!   at the present velocity), must stay within 0.1 % of the oscillation's energy (its largest
 //!   kinetic energy). The rule conserves it exactly; what is left is f32 round-off in rapier's
-//!   poses and velocities and the pendulum's arc turning the normal (measured: 0.021 %, 0.050 %,
-//!   0.050 %). The reference is taken after three steps: rapier computes the mass matrix at its
-//!   first step, so that step's force is at the explicit midpoint, and the velocity change the
-//!   press causes is learnt from the step before, so the next takes the press a step late. That
-//!   start-up kick changes the amplitude (by up to 19 % here); at `ω·dt` = 1.6 it brings the
-//!   ball near lift-off, at 1.8 it lifts it (the pair's own force has no such limit). The
+//!   poses and velocities and the pendulum's arc turning the normal (measured: 0.0093 %,
+//!   0.038 %, 0.017 %, with the multibody's `f64` inverse mass at the present configuration,
+//!   `sea_joint::rapier::MultibodyInverseMass`; 0.021 %, 0.050 %, 0.050 % with rapier's `f32`
+//!   factor from the start of the last sub-step). The reference is taken after three steps: the link's mass
+//!   properties are computed at rapier's first step, so that step's force is at the explicit
+//!   midpoint, and the velocity change the press causes is learnt from the step before, so the
+//!   next takes the press a step late. That start-up kick changes the amplitude (by up to 19 %
+//!   here, 34 % at `ω·dt` = 1.6 and 70 % at 1.8, where the ball still holds; the pair's own
+//!   force has no such limit). With the mass properties computed before the first step, that
+//!   step would be coupled but blind to the press, at the oscillation's full speed: the kick
+//!   then doubles the energy at `ω·dt` = 1 and lifts the ball at 1.4. The
 //!   explicit midpoint this replaced (the depth the present rate alone reaches by mid-step) lost
 //!   the oscillation's energy balance by 110 %, 457 % and 121 % at the same `ω·dt`.
 //! - **Impact** (`link_impact_peak_force`): the ball swings into the pad at 0.5 m/s, `ω·dt` =
@@ -83,7 +88,9 @@ fn rig(
         .multibody_joints
         .insert(base, link, RevoluteJointBuilder::new(Vector::Z), true)
         .expect("joint");
-    world.bodies[link].recompute_mass_properties_from_colliders(&world.colliders);
+    // The link's mass properties are left to rapier's first step (no
+    // `recompute_mass_properties_from_colliders`): the contact's first step then has no mass
+    // matrix and takes the explicit midpoint (see `held_contact_keeps_its_energy`).
     let m_eff = (MASS * R * R + i_com) / (R * R);
     let w = omega_dt / DT;
     let k = w * w * m_eff;
@@ -151,8 +158,9 @@ fn held_contact_keeps_its_energy() {
                 - 0.5 * H * v;
             0.5 * m_eff * v * v + 0.5 * k * depth * depth - press * depth
         };
-        // The first step has no mass matrix yet (rapier computes it at its first step), so its
-        // force is at the explicit midpoint and nothing is learnt from it; the second has no
+        // The first step has no mass matrix yet (rapier computes the link's mass properties at
+        // its first step), so its force is at the explicit midpoint and nothing is learnt from
+        // it; the second has no
         // record of the velocity change the press causes (learnt from the step before). The
         // reference is taken once the pair has both.
         let mut lifted = false;

@@ -6,7 +6,8 @@
 //! contact; at the explicit midpoint (the depth the present rate alone reaches) the hand on the
 //! rubber pad still went unstable at 1 ms. So the law is taken at the middle of the step, at the
 //! depths and rates the force itself and everything else will produce by then, with the pair's
-//! points coupled through the multibody's mass matrix (`super::link_mass`) and solved by
+//! points coupled through the multibody's mass matrix (`super::link_mass`, from the factor the SEA
+//! drive uses, `sea_joint::rapier::MultibodyInverseMass`) and solved by
 //! `super::implicit`. The derivation and its measured energy balance are in `docs/contact.md`.
 
 use super::forces::{participation, rigid_coupling};
@@ -59,8 +60,8 @@ impl HeldSolver {
     /// coordinate. The velocity change due to other forces over the step is the last step's
     /// measured change less what the pair's own force was predicted to do
     /// ([`OtherForces`], as the SEA drive learns it), from the call just before only. Where the coupling
-    /// cannot be had (a link's multibody before its first step, more than [`MAX_POINTS`]
-    /// points) the pair's own force stays at the explicit midpoint.
+    /// cannot be had (a link's multibody whose bodies have no mass properties yet, more than
+    /// [`MAX_POINTS`] points) the pair's own force stays at the explicit midpoint.
     pub(super) fn apply(
         &mut self,
         points: &mut [ContactPoint],
@@ -97,8 +98,13 @@ impl HeldSolver {
             };
             let held = force_bodies.contains(&handle);
             let link = if held {
-                self.link_mass
-                    .load(multibody_joints, bodies, handle, &self.point_dirs, coupled)
+                self.link_mass.load(
+                    (multibody_joints, bodies),
+                    handle,
+                    &self.point_dirs,
+                    coupled,
+                    call,
+                )
             } else {
                 None
             };

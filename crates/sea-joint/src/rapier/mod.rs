@@ -13,6 +13,7 @@ mod substeps;
 pub use crate::coupling::Coupling;
 pub use attachment::{AttachOptions, Attachment, AttachmentId};
 pub use error::RapierAdapterError;
+pub use mass::MultibodyInverseMass;
 pub use rig::SingleLinkRig;
 pub use substeps::solver_substeps;
 

@@ -2,11 +2,9 @@
 //! the coupled step of [`crate::coupling`], and the torques on the links.
 
 use super::links::{check_link_bodies, revolute_dof, unit_axis};
-use super::mass::{assemble_mass, reduced_numbering, NONE};
+use super::mass::MultibodyInverseMass;
 use super::{Attachment, Coupling, RapierAdapterError};
-use crate::coupling::{
-    cholesky, cholesky_solve, Coupler, CouplingError, DofInput, DofOutput, JointSlots, StepSpec,
-};
+use crate::coupling::{Coupler, CouplingError, DofInput, DofOutput, JointSlots, StepSpec};
 use crate::SeaJoint;
 use rapier3d::dynamics::{Multibody, RigidBodyHandle, RigidBodySet};
 use rapier3d::math::{Real, Vector};
@@ -29,8 +27,7 @@ pub(super) struct Scratch {
     pub(super) work: Vec<Work>,
     pub(super) dofs: Vec<DofInput>,
     pub(super) out: Vec<DofOutput>,
-    reduced: Vec<usize>,
-    mass: Vec<f64>,
+    inverse_mass: MultibodyInverseMass,
     column: Vec<f64>,
     w: Vec<f64>,
     coupler: Coupler,
@@ -88,14 +85,13 @@ pub(super) fn drive_multibody(
     // the poses and body jacobians current.
     mb.forward_kinematics(bodies, true);
 
-    let nr = reduced_numbering(mb, &mut scratch.reduced);
-    assemble_mass(mb, bodies, &scratch.reduced, nr, &mut scratch.mass);
     // Before a body's first step rapier has not computed its mass properties yet (they are
     // zero): the prediction is then skipped for this step.
-    let mass_ok = cholesky(&mut scratch.mass, nr);
+    let mass_ok = scratch.inverse_mass.load(mb, bodies);
     if !mass_ok {
         counters.fallbacks += 1;
     }
+    let nr = scratch.inverse_mass.dofs();
 
     // The attached DOFs: state, and the velocity change from other forces.
     scratch.work.clear();
@@ -113,13 +109,15 @@ pub(super) fn drive_multibody(
             .ok_or_else(unknown)?;
         let axis_index = att.axis as usize;
         let local = revolute_dof(link, att.axis, &att.name, att.handle)?;
-        let reduced = scratch.reduced[link.assembly_id() + local];
-        if reduced == NONE {
+        let Some(reduced) = scratch
+            .inverse_mass
+            .reduced_index(link.assembly_id() + local)
+        else {
             return Err(RapierAdapterError::Kinematic {
                 name: att.name.clone(),
                 handle: att.handle,
             });
-        }
+        };
         let parent = link.parent_id().and_then(|p| mb.link(p)).ok_or_else(|| {
             RapierAdapterError::RootLink {
                 name: att.name.clone(),
@@ -154,7 +152,7 @@ pub(super) fn drive_multibody(
         }
         scratch.column.fill(0.0);
         scratch.column[wb.reduced] = 1.0;
-        cholesky_solve(&scratch.mass, nr, &mut scratch.column);
+        scratch.inverse_mass.solve(&mut scratch.column);
         for (a, wa) in scratch.work.iter().enumerate() {
             scratch.w[a * na + b] = scratch.column[wa.reduced];
         }
