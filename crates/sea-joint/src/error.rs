@@ -110,6 +110,25 @@ pub(crate) mod check {
         }
     }
 
+    /// `value` must lie in `[lo, hi]`; `why` says what the bounds keep out (in the message).
+    pub fn in_range(
+        field: &str,
+        value: f64,
+        lo: f64,
+        hi: f64,
+        why: &str,
+    ) -> Result<(), ParamError> {
+        if value.is_finite() && (lo..=hi).contains(&value) {
+            Ok(())
+        } else {
+            Err(ParamError::new(
+                field,
+                value,
+                format!("must lie in [{lo:e}, {hi:e}] ({why})"),
+            ))
+        }
+    }
+
     /// `value` must lie in `(lo, hi]`.
     pub fn in_half_open(field: &str, value: f64, lo: f64, hi: f64) -> Result<(), ParamError> {
         if value.is_finite() && value > lo && value <= hi {

@@ -109,3 +109,37 @@ fn bad_step_arguments_are_errors() {
         .is_err());
     assert!(j.reset(0.0, 0.0, f64::NAN, 0.0).is_err());
 }
+
+/// A change to the preset.
+type Change = fn(&mut ActuatorParams);
+
+/// Rates and sub-steps that would make the first step run for ever (a tick every 1e20 s, a
+/// velocity sample every 1e-308 s, a billion sub-steps per millisecond) are refused when the
+/// joint is built, naming the field, the value and the accepted range.
+#[test]
+fn rates_and_substeps_that_would_hang_are_refused_with_their_range() {
+    let cases: [(&str, Change); 4] = [
+        ("controller.rate_hz", |p| p.controller.rate_hz = 1e-20),
+        ("controller.rate_hz", |p| p.controller.rate_hz = 1e300),
+        ("sensors.encoder.velocity_rate_hz", |p| {
+            p.sensors.encoder.velocity_rate_hz = 1e308
+        }),
+        ("integrator.max_substep_s", |p| {
+            p.integrator.max_substep_s = 1e-12
+        }),
+    ];
+    for (field, set) in cases {
+        let mut p = williamson1995();
+        set(&mut p);
+        let m = message(p);
+        assert!(
+            m.contains(field) && m.contains("must lie in ["),
+            "{field}: {m}"
+        );
+    }
+    // The limits themselves are accepted.
+    let mut p = williamson1995();
+    p.sensors.encoder.velocity_rate_hz = 1.0;
+    p.integrator.max_substep_s = 1e-7;
+    assert_eq!(message(p), "accepted");
+}

@@ -3,6 +3,10 @@
 use crate::error::{check, ParamError};
 use serde::{Deserialize, Serialize};
 
+/// The loop and sampling rates accepted, Hz: from 1 Hz to 1 MHz (real torque loops run at 100 Hz
+/// to 100 kHz; the thesis's at 1 kHz).
+pub const RATE_RANGE_HZ: (f64, f64) = (1.0, 1e6);
+
 /// Gains of the torque servo `K·(1 + 1/(T_i·(s + τ)) + s·T_d)` (thesis 3.4.2).
 ///
 /// The servo maps torque error (N·m) to motor torque at the joint (N·m), so `kp` is
@@ -86,7 +90,15 @@ impl ControllerParams {
     /// Checks every field; `prefix` is the path of this block inside its parent.
     pub fn validate(&self, prefix: &str) -> Result<(), ParamError> {
         let f = |n: &str| format!("{prefix}.{n}");
-        check::positive(&f("rate_hz"), self.rate_hz)?;
+        // The joint steps tick by tick: a rate far below 1 Hz or above 1 MHz is no embedded
+        // loop, and at the extremes the tick arithmetic stops terminating.
+        check::in_range(
+            &f("rate_hz"),
+            self.rate_hz,
+            RATE_RANGE_HZ.0,
+            RATE_RANGE_HZ.1,
+            "a loop rate in Hz",
+        )?;
         check::non_negative(&f("computation_delay_s"), self.computation_delay_s)?;
         if self.computation_delay_s >= 1.0 / self.rate_hz {
             return Err(ParamError::new(

@@ -66,7 +66,15 @@ impl ActuatorParams {
         self.friction.validate("friction")?;
         self.sensors.validate("sensors")?;
         self.controller.validate("controller")?;
-        check::positive("integrator.max_substep_s", self.integrator.max_substep_s)?;
+        // Below 0.1 µs a 1 ms engine step takes over 10,000 sub-steps per joint (1e-12 s took a
+        // billion, a hang); above 1 s the held current and friction are meaningless.
+        check::in_range(
+            "integrator.max_substep_s",
+            self.integrator.max_substep_s,
+            1e-7,
+            1.0,
+            "a sub-step in s",
+        )?;
         let half_band = 0.5 * self.gearbox.backlash_rad;
         if self.spring.yield_angle_rad <= half_band {
             return Err(ParamError::new(

@@ -98,7 +98,13 @@ impl EncoderParams {
                 "must lie in 2..=32",
             ));
         }
-        check::positive(&f("velocity_rate_hz"), self.velocity_rate_hz)?;
+        check::in_range(
+            &f("velocity_rate_hz"),
+            self.velocity_rate_hz,
+            super::controller::RATE_RANGE_HZ.0,
+            super::controller::RATE_RANGE_HZ.1,
+            "a sampling rate in Hz",
+        )?;
         Ok(())
     }
 
