@@ -17,6 +17,7 @@
 #![warn(missing_docs)]
 
 pub mod contact;
+pub mod convergence;
 pub mod input_error;
 pub mod log;
 pub mod metrics;

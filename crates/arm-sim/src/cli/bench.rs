@@ -1,11 +1,13 @@
-//! `arm-sim bench`: how fast a scenario steps on one core, with and without the SEAs.
+//! `arm-sim bench`: how fast a scenario steps on one core, and where the time goes.
 //!
-//! Four timings, each the median of `--repeat` runs: the whole runner (timeline, gravity
-//! compensation, metrics; no log), the world's physics step alone with the SEAs, the time spent
-//! inside that step in the SEA drive (`SeaDrive::apply`: every joint's model and the coupling),
-//! and the step with the SEAs left out (joints unpowered and undriven, rapier and contacts
-//! only). The SEAs' share is the drive's time over the step's: the unpowered arm moves and
-//! touches differently, so the difference of the two steps also holds rapier's own extra work.
+//! Each timing is the median of `--repeat` runs. The scenario runs as `arm-sim run` runs it
+//! (timeline, gravity compensation, metrics and plot series; no log), with the clock read
+//! around each part of the physics step: the compliant contacts' force pass, the SEA drive
+//! (`SeaDrive::apply`: every joint's model and the coupling) and rapier's step. The runner's own
+//! overhead is the run's time less its physics steps. A last timing steps the same world with
+//! the SEAs left out (joints unpowered and undriven: rapier and contacts only); that arm falls
+//! and touches differently, so it is a reference for rapier's cost, not a difference to take.
+//! Reading the clock costs about 0.1 µs a step, inside the runner's time.
 
 use anyhow::Context;
 use arm_sim::scenario::load_scenario;
@@ -50,61 +52,67 @@ pub fn run_bench(args: &BenchArgs) -> anyhow::Result<()> {
     let s = &scenario.scenario;
     let steps = (s.world.duration_s / s.world.dt_s).round() as usize;
     let repeat = args.repeat.max(1);
-    let mut full = Vec::new();
+    // (run, physics step, drive, contacts, rapier) per repeat, s.
+    let mut runs = Vec::new();
     for _ in 0..repeat {
         let r = run(
             &scenario,
             &RunOptions {
                 variant: Variant::Sea,
                 log: None,
+                time_phases: true,
                 ..RunOptions::default()
             },
         )
         .context("running the scenario")?;
-        full.push(r.wall_time_s);
+        let p = r.phase_times.unwrap_or_default();
+        runs.push([
+            r.wall_time_s,
+            p.step_s(),
+            p.drive_s,
+            p.contacts_s,
+            p.rapier_s,
+        ]);
     }
-    // (whole loop, time inside the SEA drive), s.
-    let time_world = |seas: bool| -> anyhow::Result<(f64, f64)> {
-        let (mut times, mut sea_times) = (Vec::new(), Vec::new());
-        for _ in 0..repeat {
-            let mut w = ArmWorld::build(&scenario, Variant::Sea, s.world.dt_s)?;
-            let mut sea = std::time::Duration::ZERO;
-            let t0 = Instant::now();
-            for _ in 0..steps {
-                if seas {
-                    sea += w.step_timed()?;
-                } else {
-                    w.step_without_seas()?;
-                }
-            }
-            times.push(t0.elapsed().as_secs_f64());
-            sea_times.push(sea.as_secs_f64());
+    let column = |k: usize| median(runs.iter().map(|r| r[k]).collect());
+    let (full, step, drive, contacts, rapier) =
+        (column(0), column(1), column(2), column(3), column(4));
+    let mut without = Vec::new();
+    for _ in 0..repeat {
+        let mut w = ArmWorld::build(&scenario, Variant::Sea, s.world.dt_s)?;
+        let t0 = Instant::now();
+        for _ in 0..steps {
+            w.step_without_seas()?;
         }
-        Ok((median(times), median(sea_times)))
-    };
-    let (with, sea) = time_world(true)?;
-    let (without, _) = time_world(false)?;
-    let full = median(full);
+        without.push(t0.elapsed().as_secs_f64());
+    }
+    let without = median(without);
     let per_step = |t: f64| t / steps as f64 * 1e6;
+    let overhead = full - step;
     let rows = [
-        ("runner (SEAs, metrics)", full),
-        ("physics step with SEAs", with),
-        ("  of which the SEA drive", sea),
+        ("runner (SEAs, timeline, metrics)", full),
+        ("  physics step", step),
+        ("    SEA drive (6 joints + coupling)", drive),
+        ("    compliant contacts", contacts),
+        ("    rapier", rapier),
+        ("  runner's own overhead", overhead),
         ("physics step without SEAs", without),
     ];
     if args.json {
         let v: Vec<serde_json::Value> = rows
             .iter()
             .map(|(n, t)| {
-                serde_json::json!({"case": n, "wall_s": t, "step_us": per_step(*t), "steps_per_s": steps as f64 / t,
+                serde_json::json!({"case": n.trim(), "wall_s": t, "step_us": per_step(*t), "steps_per_s": steps as f64 / t,
                     "real_time_factor": s.world.duration_s / t})
             })
             .collect();
         println!(
             "{}",
-            serde_json::to_string_pretty(
-                &serde_json::json!({"scenario": s.name, "steps": steps, "dt_s": s.world.dt_s, "substeps": s.world.substeps, "repeat": repeat, "cases": v, "sea_share_of_step": sea / with})
-            )?
+            serde_json::to_string_pretty(&serde_json::json!({
+                "scenario": s.name, "steps": steps, "dt_s": s.world.dt_s,
+                "substeps": s.world.substeps, "repeat": repeat, "cases": v,
+                "sea_share_of_step": drive / step, "overhead_share_of_step": overhead / step
+            }))?
         );
     } else {
         println!(
@@ -112,20 +120,21 @@ pub fn run_bench(args: &BenchArgs) -> anyhow::Result<()> {
             s.name, steps, s.world.dt_s, s.world.substeps
         );
         println!(
-            "{:28} {:>10} {:>12} {:>12}",
+            "{:36} {:>10} {:>12} {:>12}",
             "", "µs/step", "steps/s", "× real time"
         );
         for (n, t) in rows {
             println!(
-                "{n:28} {:>10.1} {:>12.0} {:>12.1}",
+                "{n:36} {:>10.2} {:>12.0} {:>12.1}",
                 per_step(t),
                 steps as f64 / t,
                 s.world.duration_s / t
             );
         }
         println!(
-            "SEAs' share of the physics step (drive time / step time): {:.1} %",
-            100.0 * sea / with
+            "SEA drive: {:.1} % of the physics step; the runner's own overhead: {:.1} % of it",
+            100.0 * drive / step,
+            100.0 * overhead / step
         );
     }
     Ok(())

@@ -8,6 +8,7 @@
 
 mod analyze;
 mod bench;
+mod converge;
 mod rig;
 mod run;
 mod spring;
@@ -46,6 +47,9 @@ pub enum Command {
     /// Time a scenario on one core: steps per second and real-time factor, with and without
     /// the SEAs.
     Bench(bench::BenchArgs),
+    /// Check each scenario's physics step and rapier sub-steps against a converged reference
+    /// (a tenth of the step, 4 sub-steps): its headline results within 3 %?
+    Converge(converge::ConvergeArgs),
     /// The virtual test rig: the thesis's chapter 6 experiments in simulation, each number
     /// beside the thesis's (Markdown report, JSON summary, SVG plots).
     Rig(rig::RigArgs),
@@ -69,6 +73,7 @@ pub fn run(cli: Cli) -> anyhow::Result<u8> {
         Command::Spring(args) => spring::run(&args).map(|()| 0),
         Command::Run(args) => run::run_command(&args),
         Command::Bench(args) => bench::run_bench(&args).map(|()| 0),
+        Command::Converge(args) => converge::run(&args).map(|()| 0),
         Command::Rig(args) => rig::run_rig(&args).map(|()| 0),
         Command::Sweep(args) => sweep::run(&args).map(|()| 0),
         Command::SweepMerge(args) => sweep::run_merge(&args).map(|()| 0),

@@ -21,7 +21,7 @@ pub use measure::Measurements;
 pub use result::{RunResult, RunSeries, SurfaceResult};
 pub use runner::{run, RunOptions, Runner};
 pub use series::SeriesRecorder;
-pub use world::{ArmWorld, Variant};
+pub use world::{ArmWorld, PhaseTimes, Variant};
 
 use std::path::PathBuf;
 

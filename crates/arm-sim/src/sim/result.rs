@@ -72,4 +72,8 @@ pub struct RunResult {
     /// Time series (not serialised).
     #[serde(skip)]
     pub series: RunSeries,
+    /// Wall time of each part of the physics steps, when [`super::RunOptions::time_phases`]
+    /// asked for it (not serialised).
+    #[serde(skip)]
+    pub phase_times: Option<super::PhaseTimes>,
 }

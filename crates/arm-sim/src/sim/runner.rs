@@ -8,7 +8,7 @@ use super::mcap_log::LogRecorder;
 use super::measure::Measurements;
 use super::result::RunResult;
 use super::series::SeriesRecorder;
-use super::world::{ArmWorld, Variant};
+use super::world::{ArmWorld, PhaseTimes, Variant};
 use super::SimError;
 use crate::log::{RunLog, RunStatus};
 use crate::scenario::{Action, JointTimeline, LoadedScenario, TimelineEvent};
@@ -29,6 +29,9 @@ pub struct RunOptions {
     /// Physics step to use instead of the scenario's, s (the stiff baselines need a far shorter
     /// one than the SEA arm: see `docs/arm.md`).
     pub dt_s: Option<f64>,
+    /// Time the parts of every physics step ([`crate::sim::PhaseTimes`], in
+    /// [`RunResult::phase_times`]); for benchmarks.
+    pub time_phases: bool,
 }
 
 impl Default for RunOptions {
@@ -38,6 +41,7 @@ impl Default for RunOptions {
             log: None,
             tf_period_s: 0.01,
             dt_s: None,
+            time_phases: false,
         }
     }
 }
@@ -212,6 +216,9 @@ impl Runner {
 /// Runs `scenario` with `opts`.
 pub fn run(scenario: &LoadedScenario, opts: &RunOptions) -> Result<RunResult, SimError> {
     let mut runner = Runner::new(scenario, opts.variant, opts.dt_s)?;
+    if opts.time_phases {
+        runner.world.phase_times = Some(PhaseTimes::default());
+    }
     let s = &scenario.scenario;
     let (dt, steps) = (runner.dt_s(), runner.steps());
     let mut log = match &opts.log {
@@ -269,6 +276,7 @@ pub fn run(scenario: &LoadedScenario, opts: &RunOptions) -> Result<RunResult, Si
         wall_time_s: wall,
         log: None,
         series: series.finish(&measurements),
+        phase_times: world.phase_times,
     };
     result.breaches = s.limits.check(&result);
     if let Some(l) = log {

@@ -22,8 +22,14 @@ impl SeriesRecorder {
             series: RunSeries {
                 time_s: Vec::with_capacity(n),
                 joints: world.joints.iter().map(|j| j.name.clone()).collect(),
-                joint_torque_nm: vec![Vec::with_capacity(n); world.joints.len()],
-                spring_twist_rad: vec![Vec::with_capacity(n); world.joints.len()],
+                // Not `vec![Vec::with_capacity(n); k]`: a cloned `Vec` keeps none of the
+                // capacity, so all but one would grow step by step.
+                joint_torque_nm: (0..world.joints.len())
+                    .map(|_| Vec::with_capacity(n))
+                    .collect(),
+                spring_twist_rad: (0..world.joints.len())
+                    .map(|_| Vec::with_capacity(n))
+                    .collect(),
                 surfaces: world.surfaces.iter().map(|x| x.name.clone()).collect(),
                 contact_force_n: vec![Vec::new(); world.surfaces.len()],
             },

@@ -107,6 +107,29 @@ pub struct ArmWorld {
     pub gravity_compensation: bool,
     gravity_torques: GravityTorques,
     q_scratch: Vec<f64>,
+    /// Wall time of each part of the steps, when asked for (`Some`; for benchmarks: it reads
+    /// the clock four times a step).
+    pub phase_times: Option<PhaseTimes>,
+}
+
+/// Wall time spent in each part of [`ArmWorld::step`] since timing was switched on.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct PhaseTimes {
+    /// Steps timed.
+    pub steps: u64,
+    /// The compliant contacts' force pass, s.
+    pub contacts_s: f64,
+    /// The SEA drive (`SeaDrive::apply`: every joint's model and the coupling), s.
+    pub drive_s: f64,
+    /// rapier's pipeline step (and the contacts' bookkeeping after it), s.
+    pub rapier_s: f64,
+}
+
+impl PhaseTimes {
+    /// The whole physics step, s.
+    pub fn step_s(&self) -> f64 {
+        self.contacts_s + self.drive_s + self.rapier_s
+    }
 }
 
 impl std::fmt::Debug for ArmWorld {
@@ -361,48 +384,51 @@ impl ArmWorld {
             gravity_base_m_s2,
             gravity_compensation: s.arm.gravity_compensation,
             gravity_torques,
+            phase_times: None,
             q_scratch: vec![0.0; n_joints],
         })
     }
 
     /// One physics step: compliant contact forces, SEA torques, then rapier.
     pub fn step(&mut self) -> Result<(), SimError> {
-        self.step_with(true, None)
-    }
-
-    /// [`ArmWorld::step`], returning the wall time spent in the SEA drive
-    /// (`SeaDrive::apply`: every joint's model and the coupling), for benchmarks.
-    pub fn step_timed(&mut self) -> Result<std::time::Duration, SimError> {
-        let mut sea_time = std::time::Duration::ZERO;
-        self.step_with(true, Some(&mut sea_time))?;
-        Ok(sea_time)
+        self.step_with(true)
     }
 
     /// One physics step with the SEAs left out (the joints then carry no torque): the cost of
     /// the rest of the world, for benchmarks.
     pub fn step_without_seas(&mut self) -> Result<(), SimError> {
-        self.step_with(false, None)
+        self.step_with(false)
     }
 
-    fn step_with(
-        &mut self,
-        seas: bool,
-        sea_time: Option<&mut std::time::Duration>,
-    ) -> Result<(), SimError> {
+    fn step_with(&mut self, seas: bool) -> Result<(), SimError> {
         let drive = &mut self.drive;
-        self.physics
-            .step_with(|params, bodies, multibody_joints| {
-                if !seas {
-                    return Ok(());
-                }
-                let t0 = sea_time.is_some().then(std::time::Instant::now);
+        let Some(times) = self.phase_times.as_mut() else {
+            return self
+                .physics
+                .step_with(|params, bodies, multibody_joints| {
+                    if seas {
+                        drive.apply(params, bodies, multibody_joints)?;
+                    }
+                    Ok::<(), SimError>(())
+                })
+                .map(|_| ());
+        };
+        let t0 = std::time::Instant::now();
+        let (mut t1, mut t2) = (t0, t0);
+        let stepped = self.physics.step_with(|params, bodies, multibody_joints| {
+            t1 = std::time::Instant::now();
+            if seas {
                 drive.apply(params, bodies, multibody_joints)?;
-                if let (Some(total), Some(t0)) = (sea_time, t0) {
-                    *total += t0.elapsed();
-                }
-                Ok::<(), SimError>(())
-            })
-            .map(|_| ())
+            }
+            t2 = std::time::Instant::now();
+            Ok::<(), SimError>(())
+        });
+        let t3 = std::time::Instant::now();
+        times.steps += 1;
+        times.contacts_s += (t1 - t0).as_secs_f64();
+        times.drive_s += (t2 - t1).as_secs_f64();
+        times.rapier_s += (t3 - t2).as_secs_f64();
+        stepped.map(|_| ())
     }
 
     /// Gravity torque each joint must supply at the present pose, N·m, in joint order (zeros

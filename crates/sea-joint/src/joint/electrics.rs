@@ -13,27 +13,76 @@ pub(crate) struct WindingStep {
     pub winding_loss_j: f64,
 }
 
+/// The exponentials of one sub-step length `h` for the winding's exact update.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Decay {
+    /// The sub-step length they belong to, s.
+    h: f64,
+    /// `x = h·R/L`.
+    x: f64,
+    /// `1 − e^{−x}`.
+    one_minus: f64,
+    /// `e^{−x}`.
+    decay: f64,
+}
+
+impl Decay {
+    fn new(h: f64, tau: f64) -> Self {
+        let x = h / tau;
+        // 1 − e^{−x} via expm1 when x is small, where the subtraction would lose digits.
+        let one_minus = if x < 1e-3 {
+            -(-x).exp_m1()
+        } else {
+            1.0 - (-x).exp()
+        };
+        Self {
+            h,
+            x,
+            one_minus,
+            decay: 1.0 - one_minus,
+        }
+    }
+}
+
 /// The winding current, integrated exactly for a voltage held over the sub-step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Winding {
     r: f64,
     l: f64,
     ke: f64,
-    /// Last `(h, 1 − e^{−h·R/L})`: sub-step lengths repeat.
-    decay_cache: (f64, f64),
+    /// The exponentials for the joint's regular sub-step (`SubstepGrid`) and for the last
+    /// other length: a pure function of `h`, kept so the regular sub-step never recomputes
+    /// them.
+    grid: Decay,
+    last: Decay,
     /// Winding current, A.
     pub current_a: f64,
 }
 
 impl Winding {
-    pub(crate) fn new(m: &MotorParams) -> Self {
+    /// A winding at zero current whose regular sub-step is `grid_h` (s).
+    pub(crate) fn new(m: &MotorParams, grid_h: f64) -> Self {
+        // R > 0 is validated; with L = 0 the update never reads its exponentials.
+        let grid = Decay::new(grid_h, m.winding_inductance_h / m.winding_resistance_ohm);
         Self {
             r: m.winding_resistance_ohm,
             l: m.winding_inductance_h,
             ke: m.back_emf_v_s_per_rad,
-            decay_cache: (0.0, 0.0),
+            grid,
+            last: grid,
             current_a: 0.0,
         }
+    }
+
+    /// The exponentials for a sub-step of `h`, computed only for a length not seen last.
+    fn decay(&mut self, h: f64) -> Decay {
+        if h == self.grid.h {
+            return self.grid;
+        }
+        if h != self.last.h {
+            self.last = Decay::new(h, self.l / self.r);
+        }
+        self.last
     }
 
     /// Magnetic energy stored in the winding, J.
@@ -69,15 +118,13 @@ impl Winding {
             sq_integral = i_ss * i_ss * h;
         } else {
             let tau = self.l / self.r;
-            let x = h / tau;
+            let Decay {
+                x,
+                one_minus,
+                decay,
+                ..
+            } = self.decay(h);
             let d = i0 - i_ss;
-            // 1 − e^{−x} via expm1 when x is small, where the subtraction would lose digits.
-            let one_minus = if x < 1e-3 {
-                -(-x).exp_m1()
-            } else {
-                1.0 - (-x).exp()
-            };
-            let decay = 1.0 - one_minus;
             let one_minus2 = one_minus * (1.0 + decay);
             i1 = i_ss + d * decay;
             mean = i_ss + d * one_minus / x;
@@ -112,14 +159,64 @@ pub(crate) struct DriveCommand {
     pub duty: f64,
 }
 
-/// Quantises `x` to `bits` over ±`full_scale` (0 bits = unquantised), saturating.
-pub(crate) fn quantise(x: f64, full_scale: f64, bits: u32) -> f64 {
-    if bits == 0 {
-        return x.clamp(-full_scale, full_scale);
+/// `x.round()` (half away from zero), bit for bit, without the libm call that `f64::round`
+/// is on x86-64's baseline (no SSE4.1): the controller rounds three times a tick.
+#[inline]
+pub(crate) fn round_half_away(x: f64) -> f64 {
+    // Integers, infinities and NaN from 2^52 up round to themselves; below, the cast truncates
+    // exactly and the remainder `x − t` is exact too. No branch on the remainder: the noisy
+    // readings it rounds make such a branch a coin flip.
+    if x.is_nan() || x.abs() >= 4_503_599_627_370_496.0 {
+        return x;
     }
-    let half = f64::from(1u32 << (bits - 1));
-    let lsb = full_scale / half;
-    (x / lsb).round().clamp(-half, half - 1.0) * lsb
+    let t = x as i64 as f64;
+    let r = x - t;
+    let up = f64::from(u8::from(r >= 0.5)) - f64::from(u8::from(r <= -0.5));
+    // A result of zero keeps the sign of `x` (−0.3 rounds to −0, as `f64::round` does); any
+    // other result has it already.
+    (t + up).copysign(x)
+}
+
+/// A converter of `bits` over ±`full_scale` (0 bits = unquantised), saturating; its step is
+/// computed once (the controller quantises three times a tick).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Quantiser {
+    full_scale: f64,
+    /// Codes on each side, `2^(bits−1)` (0 when unquantised).
+    half: f64,
+    /// One code's step, `full_scale / half`.
+    lsb: f64,
+}
+
+impl Quantiser {
+    #[inline]
+    pub(crate) fn new(full_scale: f64, bits: u32) -> Self {
+        let half = if bits == 0 {
+            0.0
+        } else {
+            f64::from(1u32 << (bits - 1))
+        };
+        Self {
+            full_scale,
+            half,
+            lsb: if bits == 0 { 0.0 } else { full_scale / half },
+        }
+    }
+
+    /// `x` quantised.
+    #[inline]
+    pub(crate) fn apply(&self, x: f64) -> f64 {
+        if self.half == 0.0 {
+            return x.clamp(-self.full_scale, self.full_scale);
+        }
+        round_half_away(x / self.lsb).clamp(-self.half, self.half - 1.0) * self.lsb
+    }
+}
+
+/// Quantises `x` to `bits` over ±`full_scale` (0 bits = unquantised), saturating.
+#[cfg(test)]
+pub(crate) fn quantise(x: f64, full_scale: f64, bits: u32) -> f64 {
+    Quantiser::new(full_scale, bits).apply(x)
 }
 
 /// Maps a desired current (already within the current limit) to the amplifier command; with a
@@ -144,11 +241,11 @@ pub(crate) fn drive_command(
             pwm_bits,
             current_command_bits,
         } => {
-            let i_q = quantise(i_desired, m.current_limit_a, current_command_bits);
+            let i_q = Quantiser::new(m.current_limit_a, current_command_bits).apply(i_desired);
             let v = model_resistance_ohm * i_q + model_back_emf_v_s_per_rad * omega_rotor_estimate;
             // Duty is magnitude only; direction is a separate bit (section 5.7).
             let steps = f64::from((1u32 << pwm_bits) - 1);
-            let raw = (v.abs() / m.supply_voltage_v * steps).round();
+            let raw = round_half_away(v.abs() / m.supply_voltage_v * steps);
             let saturated = raw > steps;
             let duty = raw.min(steps) / steps;
             let signed = if v < 0.0 { -duty } else { duty };
@@ -172,7 +269,7 @@ mod tests {
     #[test]
     fn voltage_step_settles_to_ohms_law_and_balances_energy() {
         let m = williamson1995().motor;
-        let mut w = Winding::new(&m);
+        let mut w = Winding::new(&m, 1e-5);
         let (mut input, mut loss) = (0.0, 0.0);
         for _ in 0..1000 {
             let s = w.drive_voltage(12.0, 0.0, 1e-5);
@@ -184,6 +281,40 @@ mod tests {
         // Supply energy = resistive loss + stored magnetic energy (no motion).
         let residual = input - loss - w.magnetic_energy_j();
         assert!(residual.abs() < 1e-12 * input, "residual {residual}");
+    }
+
+    #[test]
+    fn rounding_without_libm_is_f64_round_bit_for_bit() {
+        let mut x: f64 = 1e-3;
+        let mut cases = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.5,
+            2.5,
+            -2.5,
+            0.49999999999999994,
+            -0.49999999999999994,
+            4503599627370495.5,
+            4503599627370496.0,
+            9.1e18,
+            -9.3e18,
+            1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MIN_POSITIVE,
+        ];
+        while x < 1e17 {
+            for d in [0.0, 0.5, -0.5, 0.25, 1e-9] {
+                cases.extend([x + d, -x - d, x.next_up(), (-x).next_down()]);
+            }
+            x *= 1.37;
+        }
+        for c in cases {
+            assert_eq!(round_half_away(c).to_bits(), c.round().to_bits(), "{c:e}");
+        }
+        assert!(round_half_away(f64::NAN).is_nan());
     }
 
     #[test]

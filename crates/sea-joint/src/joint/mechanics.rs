@@ -37,7 +37,10 @@ pub(crate) struct Mechanics {
     damping: f64,
     hysteresis: f64,
     friction_on: bool,
-    /// Last `(w, dt, sin, cos)` computed by [`Mechanics::rotation`]. A plain field (not a
+    /// `(h, sin(w₊h), cos(w₊h), sin(w₋h), cos(w₋h))` for the joint's regular sub-step `h`
+    /// (`SubstepGrid`): a segment without events is one whole sub-step.
+    grid_rotation: (f64, f64, f64, f64, f64),
+    /// Last `(w, dt, sin, cos)` computed by [`Mechanics::rotation`] for another length. A plain field (not a
     /// `Cell`), so the joint is `Sync`; it is part of the joint's flat state, since whether a
     /// pair is reused decides the last bits of the next segment.
     pub(crate) rotation_cache: (f64, f64, f64, f64),
@@ -86,15 +89,21 @@ enum Exit {
 }
 
 impl Mechanics {
-    pub(crate) fn new(p: &ActuatorParams) -> Self {
+    /// The motor side of `p`, its rotations prepared for a regular sub-step of `grid_h` (s).
+    pub(crate) fn new(p: &ActuatorParams, grid_h: f64) -> Self {
         let f = &p.friction;
         let j = p.reflected_inertia_kg_m2();
+        let w_pos = (p.spring.stiffness_positive_nm_per_rad / j).sqrt();
+        let w_neg = (p.spring.stiffness_negative_nm_per_rad / j).sqrt();
+        let (sp, cp) = (w_pos * grid_h).sin_cos();
+        let (sn, cn) = (w_neg * grid_h).sin_cos();
         Self {
             j,
             k_pos: p.spring.stiffness_positive_nm_per_rad,
             k_neg: p.spring.stiffness_negative_nm_per_rad,
-            w_pos: (p.spring.stiffness_positive_nm_per_rad / j).sqrt(),
-            w_neg: (p.spring.stiffness_negative_nm_per_rad / j).sqrt(),
+            w_pos,
+            w_neg,
+            grid_rotation: (grid_h, sp, cp, sn, cn),
             hb: 0.5 * p.gearbox.backlash_rad,
             coulomb: f.coulomb_nm,
             stiction: f.stiction_nm,
@@ -368,6 +377,16 @@ impl Mechanics {
     /// almost always does). Any pair from one angle keeps the rotation exact, so reusing it for
     /// a length that differs by 1e-12 only moves the segment's end by as much.
     fn rotation(&mut self, w: f64, dt: f64) -> (f64, f64) {
+        let g = self.grid_rotation;
+        if dt == g.0 {
+            // The same arithmetic as below, done once: the bits do not depend on the cache.
+            if w.to_bits() == self.w_pos.to_bits() {
+                return (g.1, g.2);
+            }
+            if w.to_bits() == self.w_neg.to_bits() {
+                return (g.3, g.4);
+            }
+        }
         let c = self.rotation_cache;
         if c.0.to_bits() == w.to_bits() && (c.1 - dt).abs() <= 1e-12 * dt {
             return (c.2, c.3);

@@ -11,6 +11,7 @@ mod controller;
 mod electrics;
 mod energy;
 mod events;
+mod grid;
 pub(crate) mod mechanics;
 mod sensors;
 pub(crate) mod state;
@@ -27,6 +28,7 @@ use crate::error::ParamError;
 use crate::params::{ActuatorParams, DriveMode};
 use controller::Controller;
 use electrics::{drive_command, DriveCommand, DriveOutput, Winding};
+use grid::SubstepGrid;
 use mechanics::{MechState, Mechanics};
 use sensors::Sensors;
 
@@ -108,6 +110,8 @@ pub struct SeaJoint {
     controller: Controller,
     command: Command,
     period: f64,
+    /// Where the sub-steps of a controller period end.
+    grid: SubstepGrid,
     ratio: f64,
     torque_per_amp: f64,
     time_s: f64,
@@ -141,9 +145,17 @@ impl SeaJoint {
     /// bank its own seed, or they all see the same noise.
     pub fn with_seed(params: ActuatorParams, seed: u64) -> Result<Self, ParamError> {
         params.validate()?;
-        let mech = Mechanics::new(&params);
-        let winding = Winding::new(&params.motor);
-        let sensors = Sensors::new(&params.sensors, seed, params.gearbox.ratio, 0.0, 0.0);
+        let grid = SubstepGrid::new(&params);
+        let mech = Mechanics::new(&params, grid.h);
+        let winding = Winding::new(&params.motor, grid.h);
+        let sensors = Sensors::new(
+            &params.sensors,
+            seed,
+            params.gearbox.ratio,
+            0.0,
+            0.0,
+            grid.h,
+        );
         let controller = Controller::new(&params, 0.0);
         let idle = idle_drive(&params);
         Ok(Self {
@@ -152,6 +164,7 @@ impl SeaJoint {
             coupling: CouplingMemory::new(mech.clone()),
             coupling_stale: false,
             period: params.controller.period_s(),
+            grid,
             ratio: params.gearbox.ratio,
             torque_per_amp: params.gearbox.ratio * params.motor.torque_constant_nm_per_a,
             mech,
@@ -231,11 +244,19 @@ impl SeaJoint {
         self.load_angle = to.load_angle_rad;
         self.load_velocity = to.load_velocity_rad_s;
         let torque = self.load_torque_nm();
-        self.sensors = Sensors::new(&self.params.sensors, self.seed, self.ratio, torque, theta);
+        let h = self.grid.h;
+        self.sensors = Sensors::new(
+            &self.params.sensors,
+            self.seed,
+            self.ratio,
+            torque,
+            theta,
+            h,
+        );
         self.controller = Controller::new(&self.params, theta);
-        self.winding = Winding::new(&self.params.motor);
+        self.winding = Winding::new(&self.params.motor, h);
         // What a new joint starts with, so a reset joint replays a fresh one bit for bit.
-        self.mech = Mechanics::new(&self.params);
+        self.mech = Mechanics::new(&self.params, h);
         self.coupling = CouplingMemory::new(self.mech.clone());
         self.drive = idle_drive(&self.params);
         self.desired_current = 0.0;
@@ -352,18 +373,37 @@ impl SeaJoint {
                     continue;
                 }
             }
-            let mut target = self.time_s + self.params.integrator.max_substep_s;
+            // The end of the grid cell we are in (`SubstepGrid`); the first tick runs at t = 0,
+            // so there is always a last tick here.
+            let last_tick = tick_time - self.period;
+            let (cell_end, on_grid) =
+                self.grid
+                    .cell_end(self.time_s - last_tick, self.period, TIME_EPS);
+            let mut target = if cell_end >= self.period {
+                tick_time
+            } else {
+                last_tick + cell_end
+            };
+            let mut whole_cell = on_grid;
             if let Some((at, _)) = self.pending {
-                target = target.min(at);
+                if at < target - TIME_EPS {
+                    target = at;
+                    whole_cell = false;
+                }
             }
-            // Land exactly on ticks and on the step's end, never a hair short of them.
-            if tick_time <= target + TIME_EPS {
-                target = tick_time;
-            }
+            // Land exactly on the step's end, never a hair short of it; within `TIME_EPS` of
+            // the cell's end it still is the whole cell.
             if t_end <= target + TIME_EPS {
+                if t_end < target - TIME_EPS {
+                    whole_cell = false;
+                }
                 target = t_end;
             }
-            let h = target - self.time_s;
+            let h = if whole_cell {
+                self.grid.h
+            } else {
+                target - self.time_s
+            };
             let local = self.time_s - t_start;
             impulse += self.substep(
                 h,

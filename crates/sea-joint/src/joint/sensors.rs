@@ -1,6 +1,6 @@
 //! The strain-gauge torque sensor and the motor encoder, as the controller sees them.
 
-use super::electrics::quantise;
+use super::electrics::Quantiser;
 use super::state::{Reader, StateError, Writer};
 use crate::params::SensorParams;
 use crate::rng::NoiseRng;
@@ -63,13 +63,16 @@ pub(crate) struct Sensors {
     noise: f64,
     tau_amp: f64,
     omega_d: f64,
-    adc_bits: u32,
-    adc_range: f64,
-    d_range: f64,
+    /// The torque channel's and the derivative channel's converters.
+    adc: Quantiser,
+    d_adc: Quantiser,
     counts_per_rad_joint: f64,
     counter_mask: u64,
     rng: NoiseRng,
-    /// Filter coefficients for the last sub-step length (almost always the same one).
+    /// Filter coefficients for the joint's regular sub-step (`SubstepGrid`)…
+    grid_amp_foh: FohCoefficients,
+    grid_diff_foh: FohCoefficients,
+    /// …and for the last other length: a pure function of the length, never reused for another.
     amp_foh: FohCoefficients,
     diff_foh: FohCoefficients,
     /// Amplifier output, V.
@@ -84,12 +87,15 @@ pub(crate) struct Sensors {
 }
 
 impl Sensors {
+    /// The sensors at `initial_torque` (N·m) and `initial_motor_angle` (rad), their noise seeded
+    /// from `seed`, filters prepared for a regular sub-step of `grid_h` (s).
     pub(crate) fn new(
         p: &SensorParams,
         seed: u64,
         gear_ratio: f64,
         initial_torque: f64,
         initial_motor_angle: f64,
+        grid_h: f64,
     ) -> Self {
         let t = &p.torque;
         let counts_per_rad_joint = p.encoder.counts_per_rev() * gear_ratio / TAU;
@@ -107,14 +113,15 @@ impl Sensors {
             noise: t.noise_v_rms,
             tau_amp: 1.0 / (TAU * t.amplifier_cutoff_hz),
             omega_d: TAU * t.differentiator_cutoff_hz,
-            adc_bits: t.adc_bits,
-            adc_range: t.adc_range_v,
-            d_range: t.derivative_adc_range_v_per_s,
+            adc: Quantiser::new(t.adc_range_v, t.adc_bits),
+            d_adc: Quantiser::new(t.derivative_adc_range_v_per_s, t.adc_bits),
             counts_per_rad_joint,
             counter_mask,
             rng: NoiseRng::new(seed),
-            amp_foh: FohCoefficients::new(1e-3, 1.0 / (TAU * t.amplifier_cutoff_hz)),
-            diff_foh: FohCoefficients::new(1e-3, 1.0 / (TAU * t.differentiator_cutoff_hz)),
+            grid_amp_foh: FohCoefficients::new(grid_h, 1.0 / (TAU * t.amplifier_cutoff_hz)),
+            grid_diff_foh: FohCoefficients::new(grid_h, 1.0 / (TAU * t.differentiator_cutoff_hz)),
+            amp_foh: FohCoefficients::new(grid_h, 1.0 / (TAU * t.amplifier_cutoff_hz)),
+            diff_foh: FohCoefficients::new(grid_h, 1.0 / (TAU * t.differentiator_cutoff_hz)),
             amp_v: v0,
             diff_lp_v: v0,
             last_torque: initial_torque,
@@ -131,24 +138,27 @@ impl Sensors {
         }
         let x0 = self.gain * self.last_torque + self.offset;
         let x1 = self.gain * torque + self.offset;
-        // Sub-step lengths come from differences of times and wobble in the last bits; reuse
-        // the coefficients unless the length really changed.
-        if (self.amp_foh.h - h).abs() > 1e-9 * h {
-            self.amp_foh = FohCoefficients::new(h, self.tau_amp);
-            self.diff_foh = FohCoefficients::new(h, 1.0 / self.omega_d);
-        }
+        let (amp, diff) = if h == self.grid_amp_foh.h {
+            (&self.grid_amp_foh, &self.grid_diff_foh)
+        } else {
+            if h != self.amp_foh.h {
+                self.amp_foh = FohCoefficients::new(h, self.tau_amp);
+                self.diff_foh = FohCoefficients::new(h, 1.0 / self.omega_d);
+            }
+            (&self.amp_foh, &self.diff_foh)
+        };
         let a0 = self.amp_v;
-        let a1 = self.amp_foh.apply(a0, x0, x1);
+        let a1 = amp.apply(a0, x0, x1);
         self.amp_v = a1;
-        self.diff_lp_v = self.diff_foh.apply(self.diff_lp_v, a0, a1);
+        self.diff_lp_v = diff.apply(self.diff_lp_v, a0, a1);
         self.last_torque = torque;
     }
 
     /// Writes the filters' and the encoder's state (flat state, see `state.rs`).
     pub(crate) fn save(&self, w: &mut Writer<'_>) {
-        // The two filters' coefficients always share one sub-step length and are rebuilt from
-        // it on load (the same arithmetic gives the same bits), so no coefficient is taken on
-        // trust from outside.
+        // The coefficients are a pure function of the sub-step length; the last other length
+        // is kept only so a restored joint recomputes no more than the original would (the
+        // same arithmetic gives the same bits), and no coefficient is taken on trust.
         w.f64(self.amp_foh.h);
         w.f64(self.amp_v);
         w.f64(self.diff_lp_v);
@@ -208,14 +218,10 @@ impl Sensors {
             };
         }
         let noise_v = self.noise * self.rng.gaussian();
-        let v = quantise(self.amp_v + noise_v, self.adc_range, self.adc_bits);
+        let v = self.adc.apply(self.amp_v + noise_v);
         // The differentiator's high-frequency gain is ω_d, so input noise reaches it scaled so.
         let dv_true = self.omega_d * (self.amp_v - self.diff_lp_v);
-        let dv = quantise(
-            dv_true + self.omega_d * noise_v,
-            self.d_range,
-            self.adc_bits,
-        );
+        let dv = self.d_adc.apply(dv_true + self.omega_d * noise_v);
         SensorReading {
             torque_nm: v / self.gain,
             torque_rate_nm_per_s: dv / self.gain,

@@ -35,7 +35,9 @@ pub struct MultibodyInverseMass {
     reduced: Vec<usize>,
     /// Number of reduced DOFs.
     count: usize,
-    /// The Cholesky factor `L` of `M` (row-major `count × count`, lower triangle).
+    /// `M`'s lower triangle (the reduced numbering keeps the DOFs' order, so `c2 ≤ c1` is
+    /// `r2 ≤ r1`), factorised in place into `L` (row-major `count × count`; the upper triangle
+    /// is never written nor read).
     factor: Vec<f64>,
     factorised: bool,
 }
@@ -150,7 +152,8 @@ impl MultibodyInverseMass {
                     inertia[1][0] * j1[3] + inertia[1][1] * j1[4] + inertia[1][2] * j1[5],
                     inertia[2][0] * j1[3] + inertia[2][1] * j1[4] + inertia[2][2] * j1[5],
                 ];
-                for c2 in 0..ndofs {
+                // Only the lower triangle: the Cholesky factorisation reads no other entry.
+                for c2 in 0..=c1 {
                     let r2 = reduced[c2];
                     if r2 == NONE {
                         continue;

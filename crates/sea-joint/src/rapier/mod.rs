@@ -8,6 +8,7 @@ mod links;
 mod mass;
 mod rig;
 mod step;
+mod step_length;
 mod substeps;
 
 pub use crate::coupling::Coupling;
@@ -26,6 +27,7 @@ use rapier3d::dynamics::{
 };
 use rapier3d::math::Real;
 use step::{drive_multibody, Counters, Scratch, StepSettings};
+use step_length::decimal_step_s;
 
 /// A set of SEA joints driving DOFs of rapier multibody joints. See the [module](self) docs.
 #[derive(Debug, Clone, Default)]
@@ -35,6 +37,12 @@ pub struct SeaDrive {
     coupling: Coupling,
     counters: Counters,
     scratch: Scratch,
+    /// rapier's `dt` (its `f32` bits) and the step the joints are given for it, s.
+    step_length: (u32, f64),
+    /// Whether the multibodies' poses and body jacobians are those rapier's last step left
+    /// (its last sub-step ends with a forward kinematics): then the drive need not run its own.
+    /// Cleared by [`SeaDrive::attach`] and [`SeaDrive::forget_history`], set by a step.
+    kinematics_current: bool,
 }
 
 impl SeaDrive {
@@ -188,6 +196,7 @@ impl SeaDrive {
                 source,
             })?;
         let id = AttachmentId(self.attachments.len());
+        self.kinematics_current = false;
         self.attachments.push(Attachment {
             name,
             handle,
@@ -213,8 +222,11 @@ impl SeaDrive {
 
     /// Forgets what the drive learned from the previous step (the velocity change due to other
     /// forces). Call it after setting a DOF's velocity by hand, which the drive would otherwise
-    /// take for a force acting over the next step.
+    /// take for a force acting over the next step, and after setting coordinates or a root pose
+    /// by hand: the next step then runs the multibodies' forward kinematics before reading
+    /// their poses and mass matrices (otherwise it takes them as rapier's last step left them).
     pub fn forget_history(&mut self) {
+        self.kinematics_current = false;
         for a in &mut self.attachments {
             a.other_forces.forget();
             a.joint.forget_coupling_history();
@@ -285,7 +297,11 @@ impl SeaDrive {
         bodies: &mut RigidBodySet,
         multibody_joints: &mut MultibodyJointSet,
     ) -> Result<(), RapierAdapterError> {
-        let dt = f64::from(params.dt);
+        // The step as the user wrote it (`step_length`), cached per f32 value.
+        if self.step_length.0 != params.dt.to_bits() {
+            self.step_length = (params.dt.to_bits(), decimal_step_s(params.dt));
+        }
+        let dt = self.step_length.1;
         if !(dt.is_finite() && dt > 0.0) {
             return Err(RapierAdapterError::BadStep { dt });
         }
@@ -295,6 +311,8 @@ impl SeaDrive {
             coupling,
             counters,
             scratch,
+            step_length: _,
+            kinematics_current,
         } = self;
         // Check every attachment's multibody first, so that a refused step leaves every torque
         // of the last step in place; then take those torques back.
@@ -368,9 +386,11 @@ impl SeaDrive {
                 dt,
                 substeps: step_substeps,
                 coupling: *coupling,
+                forward_kinematics: !*kinematics_current,
             };
             drive_multibody(attachments, scratch, &settings, counters, mb, bodies)?;
         }
+        *kinematics_current = true;
         Ok(())
     }
 }

@@ -56,6 +56,9 @@ pub(super) struct StepSettings {
     /// rapier's sub-steps per step ([`super::solver_substeps`], or the drive's override).
     pub(super) substeps: usize,
     pub(super) coupling: Coupling,
+    /// Whether to run the multibody's forward kinematics first (`SeaDrive`'s
+    /// `kinematics_current`).
+    pub(super) forward_kinematics: bool,
 }
 
 /// The drive's diagnostic counters (see [`SeaDrive::prediction_fallbacks`] and
@@ -79,11 +82,15 @@ pub(super) fn drive_multibody(
         dt,
         substeps,
         coupling,
+        forward_kinematics,
     } = *settings;
     check_link_bodies(mb, bodies, &attachments[scratch.group[0]].name)?;
-    // The pipeline does this at the start of its step too; here it settles the root and makes
-    // the poses and body jacobians current.
-    mb.forward_kinematics(bodies, true);
+    // rapier's step ends with a forward kinematics (after its last sub-step's integration), so
+    // after one the poses and body jacobians are current; before the first step, or after the
+    // user moved things by hand, this settles the root and makes them so.
+    if forward_kinematics {
+        mb.forward_kinematics(bodies, true);
+    }
 
     // Before a body's first step rapier has not computed its mass properties yet (they are
     // zero): the prediction is then skipped for this step.
