@@ -53,6 +53,7 @@ import argparse
 import json
 import math
 import os
+import re
 import shutil
 import statistics
 import subprocess
@@ -339,8 +340,23 @@ def run_arm_sim(binary, scenario_path, repeat, substeps=None, cpu=None):
 
 
 def arm_sim_case(bench, prefix):
-    """The first case of arm-sim bench's JSON whose name starts with `prefix`, or None."""
+    """The first case of arm-sim bench's JSON whose name starts with `prefix` (leading blanks
+    ignored), or None."""
     return next((c for c in bench["cases"] if c["case"].strip().startswith(prefix)), None)
+
+
+def runner_case(bench):
+    """arm-sim bench's whole-runner case: the first whose name's first word is "runner"
+    ("runner (SEAs, metrics)"; not a part of it such as "runner's own overhead"), or None."""
+    return next((c for c in bench["cases"] if re.match(r"runner(\s|\(|$)", c["case"].strip())), None)
+
+
+def physics_case(bench):
+    """arm-sim bench's physics step with the SEAs: "physics step with SEAs", or a case named
+    "physics step" (not "physics step without SEAs"), or None."""
+    return arm_sim_case(bench, "physics step with SEAs") or next(
+        (c for c in bench["cases"] if c["case"].strip() == "physics step"), None
+    )
 
 
 # --------------------------------------------------------------------------------------------
@@ -375,7 +391,7 @@ def compare(rounds=5, repeat=5, substeps=None, arm_sim=ARM_SIM, cpu=0, scenario_
         if log:
             log(f"round {r + 1}/{rounds}: " + ", ".join(
                 f"{k} {samples[k][-1] / jobs[k].steps * 1e6:.1f} µs" for k in jobs)
-                + (f", arm-sim runner {arm_sim_case(arm[-1], 'runner')['step_us']:.1f} µs" if binary else ""))
+                + (f", arm-sim runner {runner_case(arm[-1])['step_us']:.1f} µs" if binary else ""))
 
     def us(k):
         return statistics.median(samples[k]) / jobs[k].steps * 1e6
@@ -403,11 +419,11 @@ def compare(rounds=5, repeat=5, substeps=None, arm_sim=ARM_SIM, cpu=0, scenario_
         for c in arm[0]["cases"]:
             vals = [next(x for x in b["cases"] if x["case"] == c["case"])["step_us"] for b in arm]
             cases[c["case"]] = {"step_us": statistics.median(vals), "rounds_us": vals}
-        runner = arm_sim_case(arm[0], "runner")
+        runner = runner_case(arm[0])
         if runner is None:
             raise ValueError(f"arm-sim bench reported no case named runner…: {list(cases)}")
         runner = runner["case"]
-        physics = (arm_sim_case(arm[0], "physics step with SEAs") or {}).get("case")
+        physics = (physics_case(arm[0]) or {}).get("case")
         bare = (arm_sim_case(arm[0], "physics step without SEAs") or {}).get("case")
         res["arm_sim"] = {
             "binary": str(binary),

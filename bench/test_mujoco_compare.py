@@ -154,13 +154,31 @@ FAKE_BENCH = {
     "substeps": 2,
     "repeat": 1,
     "cases": [
-        {"case": "setup (a case that may come first)", "step_us": 1.0},
+        {"case": "runner's own overhead", "step_us": 1.0},
         {"case": "runner (SEAs, metrics, something new)", "step_us": 50.0},
+        {"case": "physics step without SEAs", "step_us": 30.0},
         {"case": "physics step with SEAs", "step_us": 40.0},
         {"case": "  of which the SEA drive", "step_us": 8.0},
-        {"case": "physics step without SEAs", "step_us": 30.0},
     ],
 }
+
+
+def test_case_selection_by_name():
+    """The runner and physics-step cases by name, in today's bench JSON and with the parts a
+    finer breakdown may add (a trimmed "physics step", "runner's own overhead")."""
+    assert mc.runner_case(FAKE_BENCH)["step_us"] == 50.0
+    assert mc.physics_case(FAKE_BENCH)["step_us"] == 40.0
+    finer = {"cases": [
+        {"case": "runner (SEAs, timeline, metrics)", "step_us": 45.0},
+        {"case": "physics step", "step_us": 41.0},
+        {"case": "SEA drive (6 joints + coupling)", "step_us": 5.0},
+        {"case": "runner's own overhead", "step_us": 4.0},
+        {"case": "physics step without SEAs", "step_us": 28.0},
+    ]}
+    assert mc.runner_case(finer)["step_us"] == 45.0
+    assert mc.physics_case(finer)["step_us"] == 41.0
+    assert mc.arm_sim_case(finer, "physics step without SEAs")["step_us"] == 28.0
+    assert mc.runner_case({"cases": [{"case": "runner's own overhead"}]}) is None
 
 
 def test_compare_picks_the_runner_case_and_passes_substeps(tmp_path):
