@@ -467,18 +467,19 @@ def report(res):
               f"peak force {c['peak_force_n']:.1f} N at {c['peak_time_s']:.3f} s, impulse {c['impulse_ns']:.3f} N·s, "
               f"bounces {c['bounces']}, final force {c['final_force_n']:.2f} N")
     a = res["arm_sim"]
+    sub = f", {a['substeps']} sub-steps" if a and a.get("substeps") is not None else ""
+    labels = [f"arm-sim {n}" + (sub if n == a["runner_case"] else "") for n in a["cases"]] if a else []
+    w = max([46] + [len(x) + 2 for x in labels])
     print()
-    print(f"{'':<46}{'µs/step':>10}")
-    print(f"{'MuJoCo SEA-equivalent (rollout)':<46}{res['mujoco_sea_step_us']:>10.1f}")
-    print(f"{'MuJoCo plain arm (rollout)':<46}{res['mujoco_plain_step_us']:>10.1f}")
+    print(f"{'':<{w}}{'µs/step':>10}")
+    print(f"{'MuJoCo SEA-equivalent (rollout)':<{w}}{res['mujoco_sea_step_us']:>10.1f}")
+    print(f"{'MuJoCo plain arm (rollout)':<{w}}{res['mujoco_plain_step_us']:>10.1f}")
     if a is None:
         print("arm-sim: not run (--no-arm-sim)")
         return
     print(f"arm-sim: {a['command']} (per round; cases as named in its JSON)")
-    sub = f", {a['substeps']} sub-steps" if a.get("substeps") is not None else ""
-    for n, c in a["cases"].items():
-        label = f"arm-sim {n}" + (sub if n == a["runner_case"] else "")
-        print(f"{label:<46}{c['step_us']:>10.1f}")
+    for label, c in zip(labels, a["cases"].values()):
+        print(f"{label:<{w}}{c['step_us']:>10.1f}")
     print(f"ratio arm-sim runner / MuJoCo SEA-equivalent: {res['ratio_runner_over_mujoco_sea']:.2f}")
     if "ratio_bare_physics_over_mujoco_plain" in res:
         print("ratio arm-sim physics step without SEAs / MuJoCo plain arm: "
