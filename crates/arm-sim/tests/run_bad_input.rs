@@ -112,6 +112,12 @@ fn rapier_substeps_out_of_range() {
     let dir = tempfile::tempdir().expect("tempdir");
     for n in ["0", "65"] {
         let p = scenario_with(dir.path(), |t| {
+            // The base scenario may set its own count: replace it rather than repeat the key.
+            let t: String = t
+                .lines()
+                .filter(|l| !l.starts_with("substeps ="))
+                .map(|l| format!("{l}\n"))
+                .collect();
             t.replace(
                 "duration_s = 0.05",
                 &format!("duration_s = 0.05\nsubsteps = {n}"),
