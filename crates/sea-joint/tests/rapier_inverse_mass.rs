@@ -188,3 +188,46 @@ fn after_a_step_the_configuration_is_already_the_present_one() {
         assert_eq!(x, y, "column {c}");
     }
 }
+
+/// `inverse_block` is the block of `M⁻¹` that `solve` gives column by column, for any choice
+/// and order of DOFs: both are exact in `f64` up to the round-off of six-term sums (1e-12 of
+/// the largest entry is a thousand times that).
+#[test]
+fn the_inverse_block_is_the_solves_block() {
+    let (mut world, handle) = chain();
+    world.step();
+    let (mb, _) = world.multibody_joints.get(handle).expect("multibody");
+    let mut inverse = MultibodyInverseMass::new();
+    assert!(inverse.load(mb, &world.bodies));
+    let n = inverse.dofs();
+    let columns: Vec<Vec<f64>> = (0..n)
+        .map(|c| {
+            let mut x = vec![0.0; n];
+            x[c] = 1.0;
+            assert!(inverse.solve(&mut x));
+            x
+        })
+        .collect();
+    let scale = columns
+        .iter()
+        .flatten()
+        .map(|x| x.abs())
+        .fold(0.0, f64::max);
+    let (mut scratch, mut w) = (Vec::new(), Vec::new());
+    for dofs in [vec![0, 1, 2], vec![2, 0], vec![1], vec![2, 1, 0]] {
+        assert!(inverse.inverse_block(&dofs, &mut scratch, &mut w));
+        let k = dofs.len();
+        for (a, &da) in dofs.iter().enumerate() {
+            for (b, &db) in dofs.iter().enumerate() {
+                let d = (w[a * k + b] - columns[db][da]).abs();
+                assert!(
+                    d <= 1e-12 * scale,
+                    "{dofs:?} ({a}, {b}): {d:e} of {scale:e}"
+                );
+            }
+        }
+    }
+    // An index past the reduced DOFs is refused, with the block zeroed.
+    assert!(!inverse.inverse_block(&[0, n], &mut scratch, &mut w));
+    assert!(w.iter().all(|&x| x == 0.0) && w.len() == 4);
+}

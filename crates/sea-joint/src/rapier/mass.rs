@@ -89,6 +89,46 @@ impl MultibodyInverseMass {
         true
     }
 
+    /// The block of `M⁻¹` on the reduced DOFs `dofs`: `w[a·n + b] = (M⁻¹)[dofs[a]][dofs[b]]`,
+    /// `n = dofs.len()`, written into `w` (resized). With `M = L·Lᵀ`, `M⁻¹ = L⁻ᵀ·L⁻¹`, so the
+    /// block is the dot products of the columns `L⁻¹·e_d` — one forward substitution per DOF,
+    /// starting at the DOF's own row (the entries above are zero), where solving `M·x = e_d`
+    /// takes a forward and a backward pass over every row. `scratch` holds those columns.
+    /// Returns `false`, `w` zeroed, without a usable factor or for an index out of range.
+    pub fn inverse_block(&self, dofs: &[usize], scratch: &mut Vec<f64>, w: &mut Vec<f64>) -> bool {
+        let (n, count) = (dofs.len(), self.count);
+        w.clear();
+        w.resize(n * n, 0.0);
+        if !self.factorised || dofs.iter().any(|&d| d >= count) {
+            return false;
+        }
+        let l = &self.factor;
+        scratch.clear();
+        scratch.resize(n * count, 0.0);
+        for (k, &d) in dofs.iter().enumerate() {
+            let y = &mut scratch[k * count..(k + 1) * count];
+            y[d] = 1.0 / l[d * count + d];
+            for i in d + 1..count {
+                let mut s = 0.0;
+                for j in d..i {
+                    s -= l[i * count + j] * y[j];
+                }
+                y[i] = s / l[i * count + i];
+            }
+        }
+        for a in 0..n {
+            for b in 0..=a {
+                // Rows above both DOFs' own are zero in both columns.
+                let start = dofs[a].max(dofs[b]);
+                let (ya, yb) = (&scratch[a * count..], &scratch[b * count..]);
+                let dot: f64 = (start..count).map(|i| ya[i] * yb[i]).sum();
+                w[a * n + b] = dot;
+                w[b * n + a] = dot;
+            }
+        }
+        true
+    }
+
     /// Numbers the non-kinematic DOFs of `mb` as rapier's solver sees them.
     fn number(&mut self, mb: &Multibody) {
         self.reduced.clear();

@@ -28,6 +28,8 @@ pub(super) struct Scratch {
     pub(super) dofs: Vec<DofInput>,
     pub(super) out: Vec<DofOutput>,
     inverse_mass: MultibodyInverseMass,
+    /// The attached DOFs' reduced indices, and the columns of `L⁻¹` for them.
+    reduced: Vec<usize>,
     column: Vec<f64>,
     w: Vec<f64>,
     coupler: Coupler,
@@ -98,7 +100,6 @@ pub(super) fn drive_multibody(
     if !mass_ok {
         counters.fallbacks += 1;
     }
-    let nr = scratch.inverse_mass.dofs();
 
     // The attached DOFs: state, and the velocity change from other forces.
     scratch.work.clear();
@@ -150,19 +151,17 @@ pub(super) fn drive_multibody(
 
     // W = the attached block of M⁻¹.
     let na = scratch.work.len();
-    scratch.w.clear();
-    scratch.w.resize(na * na, 0.0);
-    scratch.column.resize(nr, 0.0);
-    for (b, wb) in scratch.work.iter().enumerate() {
-        if !mass_ok {
-            break;
-        }
-        scratch.column.fill(0.0);
-        scratch.column[wb.reduced] = 1.0;
-        scratch.inverse_mass.solve(&mut scratch.column);
-        for (a, wa) in scratch.work.iter().enumerate() {
-            scratch.w[a * na + b] = scratch.column[wa.reduced];
-        }
+    scratch.reduced.clear();
+    scratch
+        .reduced
+        .extend(scratch.work.iter().map(|wk| wk.reduced));
+    if mass_ok {
+        scratch
+            .inverse_mass
+            .inverse_block(&scratch.reduced, &mut scratch.column, &mut scratch.w);
+    } else {
+        scratch.w.clear();
+        scratch.w.resize(na * na, 0.0);
     }
 
     // A nearly singular mass matrix can factor and still overflow its inverse: no prediction.
