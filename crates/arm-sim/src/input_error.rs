@@ -52,6 +52,7 @@ pub fn is_input_error(e: &(dyn Error + 'static)) -> bool {
         .or_else(|| says::<crate::sweep::SweepError>(e))
         .or_else(|| says::<crate::rig::RigError>(e))
         .or_else(|| says::<crate::sim::SimError>(e))
+        .or_else(|| says::<crate::output::OutputError>(e))
         .unwrap_or(false)
 }
 

@@ -1,7 +1,7 @@
 //! A run log written by `RunLog` reads back with the `mcap` crate: every channel with its schema,
 //! every message on it, timestamps from the step count, and the `run` metadata with its status,
 //! also when the run was aborted; and the same bytes whether it goes to a file (renamed from
-//! `.partial` when closed) or to memory (`RunLog<Cursor<Vec<u8>>>`, sans-IO).
+//! `NAME.PID.partial` when closed) or to memory (`RunLog<Cursor<Vec<u8>>>`, sans-IO).
 //!
 //! Tolerance: none — the log is bytes; counts and stamps must match exactly.
 
@@ -67,7 +67,12 @@ fn every_channel_and_message_reads_back() {
     let dir = tempfile::tempdir().expect("tempdir");
     let path = dir.path().join("run.mcap");
     let counts = write(&path, RunStatus::Complete);
-    assert!(!dir.path().join("run.mcap.partial").exists());
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .expect("list")
+        .map(|e| e.expect("entry").file_name())
+        .filter(|n| n.to_string_lossy().ends_with(".partial"))
+        .collect();
+    assert!(left.is_empty(), "partial files left: {left:?}");
     let bytes = std::fs::read(&path).expect("read");
     let mut per_topic: BTreeMap<String, u64> = BTreeMap::new();
     let mut last_time = BTreeMap::new();

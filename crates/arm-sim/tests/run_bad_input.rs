@@ -33,10 +33,12 @@ fn run_expecting_bad(scenario: &Path, needles: &[&str]) {
     ]);
     assert_bad_input(&o, needles);
     assert!(!log.exists(), "a log was written");
-    assert!(
-        !dir.join("run.mcap.partial").exists(),
-        "a partial log was left"
-    );
+    let partials: Vec<_> = std::fs::read_dir(dir)
+        .expect("list")
+        .map(|e| e.expect("entry").file_name())
+        .filter(|n| n.to_string_lossy().contains(".partial"))
+        .collect();
+    assert!(partials.is_empty(), "a partial log was left: {partials:?}");
 }
 
 #[test]

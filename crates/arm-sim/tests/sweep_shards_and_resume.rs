@@ -80,3 +80,21 @@ fn shards_merge_to_the_unsharded_table_and_resume_continues_it() {
         "the partial file is gone once the table is whole"
     );
 }
+
+#[test]
+fn a_second_sweep_on_the_same_table_is_refused_while_the_first_holds_it() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let sweep = sweep_file(dir.path());
+    let table = dir.path().join("results.csv");
+    // Another process (here: a lock held as `arm-sim sweep` holds it) writes this table.
+    let held = arm_sim::output::OutputLock::acquire(&table).expect("lock");
+    let s = load_sweep(&sweep).expect("loads");
+    let e = run_sweep(&s, &table, 0, 1, &ProgressBar::hidden()).expect_err("refused");
+    assert!(
+        e.to_string().contains("another arm-sim process is writing"),
+        "{e}"
+    );
+    assert!(!arm_sim::input_error::is_input_error(&e));
+    assert!(!arm_sim::sweep::run::partial_path(&table).exists());
+    drop(held);
+}

@@ -3,7 +3,9 @@
 
 use crate::cli::{UsageError, EXIT_LIMIT_BREACHED};
 use anyhow::Context;
-use arm_sim::output::{create_dir_all, write_file_atomically};
+use arm_sim::output::{
+    create_dir_all, refuse_overwriting_inputs, write_file_atomically, OutputLock,
+};
 use arm_sim::plot::{render_timeseries, Panel, TimePlot, TimeSeries};
 use arm_sim::scenario::load_scenario;
 use arm_sim::sim::{run, ArmWorld, RunOptions, RunResult, Variant};
@@ -77,27 +79,47 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
         // before any run writes anything.
         ArmWorld::build(sc, Variant::Sea, sc.scenario.world.dt_s)?;
     }
+    let mut variants = vec![Variant::Sea];
+    variants.extend(&args.baseline);
+    // No output may replace a file the runs read: a scenario, its URDF or actuator table.
+    let inputs: Vec<PathBuf> = args
+        .scenarios
+        .iter()
+        .cloned()
+        .chain(scenarios.iter().flat_map(|sc| {
+            let urdf = sc.urdf_path();
+            [arm_sim::model::actuator_table_path(&urdf), urdf]
+        }))
+        .collect();
+    let mut outputs = Vec::new();
+    for sc in &scenarios {
+        let name = &sc.scenario.name;
+        outputs.extend(variants.iter().filter_map(|&v| log_path(args, name, v)));
+        if let Some(dir) = &args.out {
+            outputs.extend(output_files(dir, name, &variants));
+        }
+    }
+    refuse_overwriting_inputs(outputs.iter().map(PathBuf::as_path), &inputs)?;
+    // One writer per set of outputs: a second `run` into the same `--out` (of the same
+    // scenario) or the same `--mcap` is refused while this one holds them, instead of the two
+    // interleaving. Held until the command ends.
+    let _locks = scenarios
+        .iter()
+        .filter_map(|sc| match (&args.mcap, &args.out) {
+            (Some(file), _) => Some(file.clone()),
+            (None, Some(dir)) => Some(dir.join(&sc.scenario.name)),
+            (None, None) => None,
+        })
+        .map(|what| OutputLock::acquire(&what))
+        .collect::<Result<Vec<_>, _>>()?;
     let mut code = 0;
     let mut summaries = Vec::new();
     let metrics = MetricTable::standard();
     for (path, scenario) in args.scenarios.iter().zip(&scenarios) {
         let name = &scenario.scenario.name;
-        let log_for = |variant: Variant| -> Option<PathBuf> {
-            match (&args.mcap, &args.out) {
-                (Some(file), _) if variant == Variant::Sea => Some(file.clone()),
-                (Some(file), _) => {
-                    Some(file.with_extension(format!("{}.mcap", variant.file_label())))
-                }
-                (None, Some(dir)) => {
-                    Some(dir.join(format!("{name}_{}.mcap", variant.file_label())))
-                }
-                (None, None) => None,
-            }
-        };
-        let mut variants = vec![Variant::Sea];
-        variants.extend(&args.baseline);
+        let log_for = |variant: Variant| log_path(args, name, variant);
         let mut results = Vec::new();
-        for variant in variants {
+        for &variant in &variants {
             // With baselines, every variant steps at the comparison step (see `--compare-dt-s`).
             let dt_s = (!args.baseline.is_empty())
                 .then_some(args.compare_dt_s.min(scenario.scenario.world.dt_s));
@@ -144,6 +166,29 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
         println!("{}", serde_json::to_string_pretty(&value)?);
     }
     Ok(code)
+}
+
+/// Where the MCAP log of scenario `name`'s `variant` run goes, if anywhere.
+fn log_path(args: &RunArgs, name: &str, variant: Variant) -> Option<PathBuf> {
+    match (&args.mcap, &args.out) {
+        (Some(file), _) if variant == Variant::Sea => Some(file.clone()),
+        (Some(file), _) => Some(file.with_extension(format!("{}.mcap", variant.file_label()))),
+        (None, Some(dir)) => Some(dir.join(format!("{name}_{}.mcap", variant.file_label()))),
+        (None, None) => None,
+    }
+}
+
+/// The plots and the summary [`write_outputs`] writes for scenario `name` into `dir`.
+fn output_files(dir: &Path, name: &str, variants: &[Variant]) -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = variants
+        .iter()
+        .map(|v| match v {
+            Variant::Sea => dir.join(format!("{name}_sea.svg")),
+            other => dir.join(format!("{name}_{}.svg", other.label())),
+        })
+        .collect();
+    files.push(dir.join(format!("{name}.json")));
+    files
 }
 
 /// The side-by-side table, from the metric table.
@@ -212,23 +257,21 @@ fn plot(r: &RunResult, name: &str) -> anyhow::Result<String> {
 
 fn write_outputs(dir: &Path, s: &Summary, json: &serde_json::Value) -> anyhow::Result<()> {
     // Render everything first, then write: nothing half-written.
-    let mut files = vec![(
-        dir.join(format!("{}_sea.svg", s.scenario)),
-        plot(s.sea, s.scenario)?.into_bytes(),
-    )];
-    for b in &s.baselines {
-        files.push((
-            dir.join(format!("{}_{}.svg", s.scenario, b.variant.label())),
-            plot(b, s.scenario)?.into_bytes(),
-        ));
-    }
-    files.push((
-        dir.join(format!("{}.json", s.scenario)),
-        serde_json::to_vec_pretty(json)?,
-    ));
+    let runs: Vec<&RunResult> = std::iter::once(s.sea)
+        .chain(s.baselines.iter().copied())
+        .collect();
+    let variants: Vec<Variant> = runs.iter().map(|r| r.variant).collect();
+    let mut contents = runs
+        .iter()
+        .map(|r| Ok(plot(r, s.scenario)?.into_bytes()))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    contents.push(serde_json::to_vec_pretty(json)?);
     create_dir_all(dir)?;
-    for (path, bytes) in files {
-        write_file_atomically(&path, &bytes)?;
+    for (path, bytes) in output_files(dir, s.scenario, &variants)
+        .iter()
+        .zip(contents)
+    {
+        write_file_atomically(path, &bytes)?;
     }
     Ok(())
 }

@@ -2,7 +2,7 @@
 //! in parallel, sharded and resumable; the merged table; the safety-envelope report.
 
 use anyhow::Context;
-use arm_sim::output::{create_dir_all, write_file_atomically};
+use arm_sim::output::{create_dir_all, refuse_overwriting_inputs, write_file_atomically};
 use arm_sim::sweep::envelope::envelope;
 use arm_sim::sweep::run::param_names;
 use arm_sim::sweep::table::header;
@@ -68,6 +68,17 @@ fn bar(visible: bool) -> ProgressBar {
     b
 }
 
+/// The files a sweep writes into `dir` besides its envelope plots: its table (and the table's
+/// partial file) and the report.
+fn outputs(dir: &Path, table: &Path) -> Vec<PathBuf> {
+    vec![
+        table.to_path_buf(),
+        arm_sim::output::partial_path(table),
+        dir.join("envelope.md"),
+        dir.join("envelope.json"),
+    ]
+}
+
 /// Writes the envelope report of `table` into `dir` and prints its table.
 fn report(sweep: &arm_sim::sweep::LoadedSweep, table: &Table, dir: &Path) -> anyhow::Result<()> {
     let env = envelope(sweep, table).context("cannot draw the envelope plots")?;
@@ -106,12 +117,16 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     for r in &rows {
         arm_sim::sweep::plan::row_scenario(&sweep, r)?;
     }
-    create_dir_all(&dir)?;
     let (index, count) = shard.unwrap_or((0, 1));
     let table_path = match shard {
         Some((i, n)) => dir.join(format!("results.shard-{i}-of-{n}.csv")),
         None => dir.join("results.csv"),
     };
+    refuse_overwriting_inputs(
+        outputs(&dir, &table_path).iter().map(PathBuf::as_path),
+        &[sweep.path.clone(), sweep.scenario_path.clone()],
+    )?;
+    create_dir_all(&dir)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))
         .build()
@@ -158,8 +173,12 @@ pub fn run_merge(args: &MergeArgs) -> anyhow::Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("out/sweep-{}", sweep.sweep.name)));
-    create_dir_all(&dir)?;
     let out = dir.join("results.csv");
+    let mut inputs = vec![sweep.path.clone(), sweep.scenario_path.clone()];
+    inputs.extend(args.shards.iter().cloned());
+    refuse_overwriting_inputs(outputs(&dir, &out).iter().map(PathBuf::as_path), &inputs)?;
+    create_dir_all(&dir)?;
+    let _lock = arm_sim::output::OutputLock::acquire(&out)?;
     write_table(&out, &merged)?;
     println!(
         "merged {} shards: {} of {} rows{}; table {}",

@@ -5,7 +5,7 @@
 //! URDF layer of Foxglove's 3D panel moves with them. Timestamps come from the step count
 //! (`step · dt`), never from the wall clock, so the same scenario gives the same log.
 //!
-//! A log is written to `NAME.partial` and renamed when it is finished; a run that ends on an
+//! A log is written to `NAME.PID.partial` and renamed when it is finished; a run that ends on an
 //! error still finishes its log (so it is readable) and records `status = aborted` with the error
 //! in the log's `run` metadata.
 

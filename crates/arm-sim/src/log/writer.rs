@@ -89,7 +89,7 @@ pub enum Topic {
 }
 
 impl RunLog<PartialFile> {
-    /// Opens `path.partial` for a run with physics step `dt_s`; `meta` goes into the `run`
+    /// Opens `path.PID.partial` for a run with physics step `dt_s`; `meta` goes into the `run`
     /// metadata record with the final status.
     pub fn create(
         path: &Path,

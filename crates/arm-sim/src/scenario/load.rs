@@ -103,6 +103,13 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
             ))
         }
     };
+    if let Some(reason) = crate::output::file_name_problem(&s.name) {
+        return Err(bad(
+            "name".into(),
+            format!("{:?}", s.name),
+            &format!("{reason}; {}", crate::output::FILE_NAME_RULE),
+        ));
+    }
     for (i, g) in s.world.gravity_m_s2.iter().enumerate() {
         finite(&format!("world.gravity_m_s2[{i}]"), *g)?;
     }

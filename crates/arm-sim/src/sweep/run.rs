@@ -57,6 +57,9 @@ pub fn run_sweep(
         .iter()
         .map(|r| row_scenario(sweep, r))
         .collect::<Result<Vec<_>, _>>()?;
+    // One writer per table: a second sweep resuming the same table would append the same rows
+    // to the same partial file.
+    let _lock = crate::output::OutputLock::acquire(table_path)?;
     let head = header(&param_names(sweep));
     let partial = partial_path(table_path);
     let mut existing = Table {

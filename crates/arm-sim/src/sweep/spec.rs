@@ -80,13 +80,20 @@ pub enum SweepError {
     /// `--shard` out of range.
     #[error("invalid shard `{0}`: give I/N with 0 ≤ I < N")]
     Shard(String),
+    /// An output that cannot be written where it was asked for (another process holds it).
+    #[error(transparent)]
+    Output(#[from] crate::output::OutputError),
 }
 
 /// The sweep file, its rows and `--shard` are the caller's input; a results table that cannot
-/// be read or written is not.
+/// be read or written, or that another process is writing, is not.
 impl crate::input_error::InputError for SweepError {
     fn is_input_error(&self) -> bool {
-        !matches!(self, SweepError::Table { .. })
+        match self {
+            SweepError::Table { .. } => false,
+            SweepError::Output(e) => crate::input_error::InputError::is_input_error(e),
+            _ => true,
+        }
     }
 }
 
@@ -225,6 +232,13 @@ pub fn load_sweep(path: &Path) -> Result<LoadedSweep, SweepError> {
             &format!("not valid TOML: {e}"),
         )
     })?;
+    if let Some(reason) = crate::output::file_name_problem(&sweep.name) {
+        return Err(bad(
+            "name",
+            format!("{:?}", sweep.name),
+            &format!("{reason}; {}", crate::output::FILE_NAME_RULE),
+        ));
+    }
     if sweep.variants.is_empty() {
         return Err(bad("variants", "[]".to_string(), "must name at least one"));
     }
