@@ -148,3 +148,21 @@ fn a_bad_file_among_several_stops_everything_before_any_run() {
         out.display()
     );
 }
+
+#[test]
+fn a_comparison_step_that_would_take_too_many_steps() {
+    // 1e-300 s panicked (3e302 steps); 1e-12 s aborted allocating terabytes.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let p = scenario_with(dir.path(), |t| t);
+    for dt in ["1e-300", "1e-12"] {
+        let o = arm_sim(&[
+            "run",
+            p.to_str().expect("utf8"),
+            "--baseline",
+            "stiff",
+            "--compare-dt-s",
+            dt,
+        ]);
+        assert_bad_input(&o, &["--compare-dt-s", dt, "bad.toml", "steps"]);
+    }
+}

@@ -70,8 +70,8 @@ pub fn run(cli: Cli) -> anyhow::Result<u8> {
         Command::Run(args) => run::run_command(&args),
         Command::Bench(args) => bench::run_bench(&args).map(|()| 0),
         Command::Rig(args) => rig::run_rig(&args).map(|()| 0),
-        Command::Sweep(args) => sweep::run(&args).map(|()| 0),
-        Command::SweepMerge(args) => sweep::run_merge(&args).map(|()| 0),
+        Command::Sweep(args) => sweep::run(&args),
+        Command::SweepMerge(args) => sweep::run_merge(&args),
     }
 }
 

@@ -75,6 +75,20 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
             ))
             .into());
         }
+        // The comparison step must give each scenario a sane number of steps: 1e-300 s
+        // allocated for 3e300 steps.
+        if !args.baseline.is_empty() {
+            let dt = args.compare_dt_s.min(sc.scenario.world.dt_s);
+            if let Some(reason) = arm_sim::scenario::step_problem(dt, sc.scenario.world.duration_s)
+            {
+                return Err(UsageError(format!(
+                    "invalid value {:?} for `--compare-dt-s` with scenario `{}`: {reason}",
+                    args.compare_dt_s,
+                    path.display()
+                ))
+                .into());
+            }
+        }
         // Build each world once now, so a bad URDF or joint name in the last file is reported
         // before any run writes anything.
         ArmWorld::build(sc, Variant::Sea, sc.scenario.world.dt_s)?;

@@ -6,7 +6,7 @@ use arm_sim::output::{create_dir_all, refuse_overwriting_inputs, write_file_atom
 use arm_sim::sweep::envelope::envelope;
 use arm_sim::sweep::run::param_names;
 use arm_sim::sweep::table::header;
-use arm_sim::sweep::{load_sweep, merge, read_table, run_sweep, write_table, SweepError, Table};
+use arm_sim::sweep::{merge, read_table, run_sweep, write_table, SweepError, Table};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
@@ -24,9 +24,16 @@ pub struct SweepArgs {
     /// `--shard $SLURM_ARRAY_TASK_ID/N`.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
-    /// Output folder (default: out/sweep-NAME). Rows already in its table are not run again.
+    /// Output folder (default: out/sweep-NAME). Rows already in its table are not run again
+    /// (they must be this sweep's: same plan hash and values).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Allow a sweep of more than 100,000 rows (up to N).
+    #[arg(long, value_name = "N")]
+    pub max_rows: Option<usize>,
+    /// Check every row and print the row count and the plan hash; run nothing, write nothing.
+    #[arg(long)]
+    pub dry_run: bool,
 }
 
 /// Arguments of `arm-sim sweep-merge`.
@@ -40,6 +47,16 @@ pub struct MergeArgs {
     /// Output folder for results.csv and the envelope report (default: out/sweep-NAME).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Allow a sweep of more than 100,000 rows (up to N).
+    #[arg(long, value_name = "N")]
+    pub max_rows: Option<usize>,
+}
+
+fn load(path: &Path, max_rows: Option<usize>) -> Result<arm_sim::sweep::LoadedSweep, SweepError> {
+    arm_sim::sweep::load_sweep_limited(
+        path,
+        max_rows.unwrap_or(arm_sim::sweep::plan::DEFAULT_MAX_ROWS),
+    )
 }
 
 fn parse_shard(s: &str) -> Result<(usize, usize), SweepError> {
@@ -101,9 +118,10 @@ fn report(sweep: &arm_sim::sweep::LoadedSweep, table: &Table, dir: &Path) -> any
     Ok(())
 }
 
-/// Runs `arm-sim sweep`.
-pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
-    let sweep = load_sweep(&args.sweep)?;
+/// Runs `arm-sim sweep`; `Ok` holds the exit code: [`EXIT_FAILURE`](super::EXIT_FAILURE) when
+/// any row of the table failed (after the table and the report are written).
+pub fn run(args: &SweepArgs) -> anyhow::Result<u8> {
+    let sweep = load(&args.sweep, args.max_rows)?;
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
     if args.jobs == Some(0) {
         return Err(super::UsageError("invalid value 0 for `--jobs`".to_string()).into());
@@ -112,10 +130,18 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("out/sweep-{}", sweep.sweep.name)));
-    // Every row is checked before the folder is made.
-    let rows = arm_sim::sweep::plan(&sweep);
-    for r in &rows {
-        arm_sim::sweep::plan::row_scenario(&sweep, r)?;
+    if args.dry_run {
+        let (index, count) = shard.unwrap_or((0, 1));
+        let mut n = 0;
+        for r in arm_sim::sweep::plan::shard(&sweep, index, count) {
+            arm_sim::sweep::plan::row_scenario(&sweep, &r)?;
+            n += 1;
+        }
+        println!(
+            "sweep {}: {} rows ({n} in this shard), every one valid; plan {}",
+            sweep.sweep.name, sweep.rows, sweep.plan_hash
+        );
+        return Ok(0);
     }
     let (index, count) = shard.unwrap_or((0, 1));
     let table_path = match shard {
@@ -126,7 +152,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         outputs(&dir, &table_path).iter().map(PathBuf::as_path),
         &[sweep.path.clone(), sweep.scenario_path.clone()],
     )?;
-    create_dir_all(&dir)?;
+    // `run_sweep` checks every row before it makes the folder.
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))
         .build()
@@ -148,27 +174,43 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     } else {
         println!("merge the shards with `arm-sim sweep-merge` for the envelope report");
     }
-    Ok(())
+    Ok(failed_exit(&outcome.table, &table_path))
 }
 
-/// Runs `arm-sim sweep-merge`.
-pub fn run_merge(args: &MergeArgs) -> anyhow::Result<()> {
-    let sweep = load_sweep(&args.sweep)?;
+/// Exit 1, with a word on stderr, when any row of `table` failed.
+fn failed_exit(table: &Table, path: &Path) -> u8 {
+    let failed = arm_sim::sweep::run::failed_rows(table);
+    if failed == 0 {
+        return 0;
+    }
+    eprintln!(
+        "error: {failed} of {} rows failed; their `status` in `{}` says why",
+        table.rows.len(),
+        path.display()
+    );
+    super::EXIT_FAILURE
+}
+
+/// Runs `arm-sim sweep-merge`; `Ok` holds the exit code, as for [`run`].
+pub fn run_merge(args: &MergeArgs) -> anyhow::Result<u8> {
+    let sweep = load(&args.sweep, args.max_rows)?;
     let head = header(&param_names(&sweep));
     let mut tables = Vec::new();
     for p in &args.shards {
         let t = read_table(p)?;
         if t.header != head {
-            return Err(SweepError::Table {
+            return Err(SweepError::Foreign {
                 path: p.clone(),
-                message: format!("its columns are not those of `{}`", args.sweep.display()),
+                sweep: args.sweep.clone(),
+                message: "its columns are not this sweep's".to_string(),
             }
             .into());
         }
+        arm_sim::sweep::table::check_table(&sweep, p, &t)?;
         tables.push((p.clone(), t));
     }
     let merged = merge(&tables)?;
-    let expected = arm_sim::sweep::plan(&sweep).len();
+    let expected = sweep.rows;
     let dir = args
         .out
         .clone()
@@ -192,5 +234,6 @@ pub fn run_merge(args: &MergeArgs) -> anyhow::Result<()> {
         },
         out.display()
     );
-    report(&sweep, &merged, &dir)
+    report(&sweep, &merged, &dir)?;
+    Ok(failed_exit(&merged, &out))
 }

@@ -77,6 +77,41 @@ pub fn load_scenario(path: &Path) -> Result<LoadedScenario, ScenarioError> {
     })
 }
 
+/// The most physics steps a run may take: beyond it the time series of one run alone take
+/// gigabytes.
+pub const MAX_STEPS: f64 = 1e8;
+
+/// The longest physics step, s, at which contact still resolves.
+pub const MAX_DT_S: f64 = 0.01;
+
+/// What is wrong with stepping a run of `duration_s` (s) at `dt_s` (s) instead of the
+/// scenario's own step (a baseline's or a sweep's stiff step), or `None`: the step must be
+/// finite, in (0, [`MAX_DT_S`]], and give between one and [`MAX_STEPS`] steps.
+pub fn step_problem(dt_s: f64, duration_s: f64) -> Option<String> {
+    if !(dt_s.is_finite() && dt_s > 0.0) {
+        return Some("must be finite and > 0".into());
+    }
+    if dt_s > MAX_DT_S {
+        return Some(format!(
+            "must be at most {MAX_DT_S} s for contact to resolve"
+        ));
+    }
+    let steps = duration_s / dt_s;
+    if steps < 1.0 {
+        return Some(format!(
+            "is longer than the run ({duration_s} s): it would take no step"
+        ));
+    }
+    if steps > MAX_STEPS {
+        return Some(format!(
+            "gives {steps:.3e} steps over the run's {duration_s} s, more than {MAX_STEPS:e}; \
+             allowed: [{:e}, {MAX_DT_S}] s",
+            duration_s / MAX_STEPS
+        ));
+    }
+    None
+}
+
 /// Checks every number of a scenario; `path` is used in the messages.
 pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
     let bad = |field: String, value: String, reason: &str| ScenarioError::Invalid {
@@ -123,7 +158,7 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
             "must be at least one step (world.dt_s)",
         ));
     }
-    if steps > 1e8 {
+    if steps > MAX_STEPS {
         return Err(bad(
             "world.duration_s".into(),
             s.world.duration_s.to_string(),
@@ -137,7 +172,7 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
             "must be between 1 and 64",
         ));
     }
-    if s.world.dt_s > 0.01 {
+    if s.world.dt_s > MAX_DT_S {
         return Err(bad(
             "world.dt_s".into(),
             s.world.dt_s.to_string(),

@@ -5,6 +5,6 @@ pub mod load;
 pub mod schema;
 pub mod timeline;
 
-pub use load::{load_scenario, validate, LoadedScenario, ScenarioError};
+pub use load::{load_scenario, step_problem, validate, LoadedScenario, ScenarioError};
 pub use schema::*;
 pub use timeline::JointTimeline;

@@ -2,11 +2,12 @@
 //! hold, in parallel on all cores. While it runs, rows are appended as they finish to
 //! `TABLE.partial` (so an interrupted sweep keeps them, and its table is plainly marked
 //! unfinished); when every row is done the table is written whole to `TABLE`, in id order, and
-//! the partial file removed. A resumed sweep reads both.
+//! the partial file removed. A resumed sweep reads both, and refuses them unless every row in
+//! them is this sweep's (same plan hash, an id of the plan, the plan's values).
 
-use super::plan::{plan, row_scenario, shard, Row};
+use super::plan::{row, row_scenario, shard};
 use super::spec::{LoadedSweep, SweepError};
-use super::table::{header, read_table, record, write_table, Appender, Table};
+use super::table::{check_table, header, read_table, record, write_table, Appender, Table};
 use crate::sim::{run, RunOptions, Variant};
 use indicatif::ProgressBar;
 use rayon::prelude::*;
@@ -23,8 +24,10 @@ pub struct SweepOutcome {
     pub skipped: usize,
     /// Rows run now.
     pub ran: usize,
-    /// Rows whose run failed (their `status` says why).
+    /// Rows run now whose run failed (their `status` says why).
     pub failed: usize,
+    /// Rows of the finished table whose run failed, these and earlier ones.
+    pub failed_in_table: usize,
     /// The finished table.
     pub table: Table,
 }
@@ -44,7 +47,8 @@ pub fn param_names(sweep: &LoadedSweep) -> Vec<String> {
 }
 
 /// Runs the rows of shard `index`/`count` of `sweep` missing from `table_path`, with `bar`
-/// counting them. Every row's scenario is built and checked before any run starts.
+/// counting them. Every row's scenario is built and checked before any run starts, and every
+/// row already in the table is checked to be this sweep's ([`check_table`]).
 pub fn run_sweep(
     sweep: &LoadedSweep,
     table_path: &Path,
@@ -52,11 +56,13 @@ pub fn run_sweep(
     count: usize,
     bar: &ProgressBar,
 ) -> Result<SweepOutcome, SweepError> {
-    let rows = shard(plan(sweep), index, count);
-    let scenarios = rows
-        .iter()
-        .map(|r| row_scenario(sweep, r))
-        .collect::<Result<Vec<_>, _>>()?;
+    // Checked one at a time and dropped: the rows are made again when they run, so no list of
+    // every row's scenario is held.
+    let mut rows = 0;
+    for r in shard(sweep, index, count) {
+        row_scenario(sweep, &r)?;
+        rows += 1;
+    }
     // One writer per table: a second sweep resuming the same table would append the same rows
     // to the same partial file.
     let _lock = crate::output::OutputLock::acquire(table_path)?;
@@ -70,31 +76,45 @@ pub fn run_sweep(
         if path.exists() {
             let t = read_table(path)?;
             if t.header != head {
-                return Err(SweepError::Table {
+                return Err(SweepError::Foreign {
                     path: path.to_path_buf(),
-                    message:
-                        "its columns are not this sweep's: resume only with the same sweep file"
-                            .to_string(),
+                    sweep: sweep.path.clone(),
+                    message: "its columns are not this sweep's: resume only with the same sweep \
+                              file (and the same arm-sim)"
+                        .to_string(),
                 });
             }
-            existing.rows.extend(t.rows);
+            check_table(sweep, path, &t)?;
+            for (id, r) in t.rows {
+                if existing.rows.get(&id).is_some_and(|prev| *prev != r) {
+                    return Err(SweepError::Table {
+                        path: path.to_path_buf(),
+                        message: format!(
+                            "row {id} differs from that of `{}`",
+                            table_path.display()
+                        ),
+                    });
+                }
+                existing.rows.insert(id, r);
+            }
         }
     }
     // Start the partial file from what is done, without any torn last line, so appends start on
     // a fresh line.
     write_table(&partial, &existing)?;
-    let todo: Vec<(&Row, &crate::scenario::LoadedScenario)> = rows
-        .iter()
-        .zip(&scenarios)
-        .filter(|(r, _)| !existing.rows.contains_key(&r.id))
+    let todo: Vec<usize> = (index..sweep.rows)
+        .step_by(count.max(1))
+        .filter(|id| !existing.rows.contains_key(id))
         .collect();
-    let skipped = rows.len() - todo.len();
+    let skipped = rows - todo.len();
     bar.set_length(todo.len() as u64);
     let appender = Mutex::new(Appender::open(&partial, &head)?);
     let failed = AtomicUsize::new(0);
     let metrics = crate::summary::MetricTable::standard();
     todo.par_iter()
-        .map(|(row, scenario)| {
+        .map(|&id| {
+            let row = row(sweep, id);
+            let scenario = row_scenario(sweep, &row)?;
             let opts = RunOptions {
                 variant: row.variant,
                 dt_s: match row.variant {
@@ -103,11 +123,11 @@ pub fn run_sweep(
                 },
                 ..RunOptions::default()
             };
-            let result = run(scenario, &opts).map_err(|e| e.to_string());
+            let result = run(&scenario, &opts).map_err(|e| e.to_string());
             if result.is_err() {
                 failed.fetch_add(1, Ordering::Relaxed);
             }
-            let rec = record(row, &result, &metrics);
+            let rec = record(&row, &sweep.plan_hash, &result, &metrics);
             let written = appender
                 .lock()
                 .map_err(|_| SweepError::Table {
@@ -127,10 +147,23 @@ pub fn run_sweep(
         message: format!("cannot remove it after writing the whole table: {e}"),
     })?;
     Ok(SweepOutcome {
-        rows: rows.len(),
+        rows,
         skipped,
         ran: todo.len(),
         failed: failed.into_inner(),
+        failed_in_table: failed_rows(&table),
         table,
     })
+}
+
+/// How many rows of `table` record a failed run (`status` = `error: ...`).
+pub fn failed_rows(table: &Table) -> usize {
+    let Some(col) = table.column("status") else {
+        return 0;
+    };
+    table
+        .rows
+        .values()
+        .filter(|r| r.get(col).is_some_and(|s| s.starts_with("error")))
+        .count()
 }

@@ -80,6 +80,17 @@ pub enum SweepError {
     /// `--shard` out of range.
     #[error("invalid shard `{0}`: give I/N with 0 ≤ I < N")]
     Shard(String),
+    /// A results table that is not this sweep's: written by another plan (the plan hash
+    /// differs), or with rows the plan does not have.
+    #[error("results table `{path}` does not belong to sweep `{sweep}`: {message}")]
+    Foreign {
+        /// The table.
+        path: PathBuf,
+        /// The sweep file.
+        sweep: PathBuf,
+        /// What does not match.
+        message: String,
+    },
     /// An output that cannot be written where it was asked for (another process holds it).
     #[error(transparent)]
     Output(#[from] crate::output::OutputError),
@@ -196,10 +207,24 @@ pub struct LoadedSweep {
     pub scenario_toml: toml::Value,
     /// The variants, parsed.
     pub variants: Vec<Variant>,
+    /// How many rows it has ([`super::plan::row_count`]).
+    pub rows: usize,
+    /// Its plan hash ([`super::plan::plan_hash`]).
+    pub plan_hash: String,
 }
 
-/// Reads and checks a sweep file (the rows are checked by [`super::plan::plan`]).
+/// The most random samples per grid point.
+pub const MAX_SAMPLES: usize = 1_000_000;
+
+/// Reads and checks a sweep file, refusing more than
+/// [`DEFAULT_MAX_ROWS`](super::plan::DEFAULT_MAX_ROWS) rows (each row's scenario is checked by
+/// [`super::plan::row_scenario`]).
 pub fn load_sweep(path: &Path) -> Result<LoadedSweep, SweepError> {
+    load_sweep_limited(path, super::plan::DEFAULT_MAX_ROWS)
+}
+
+/// [`load_sweep`], refusing more than `max_rows` rows (`arm-sim sweep --max-rows`).
+pub fn load_sweep_limited(path: &Path, max_rows: usize) -> Result<LoadedSweep, SweepError> {
     let text = std::fs::read_to_string(path).map_err(|source| SweepError::Io {
         path: path.to_path_buf(),
         source,
@@ -252,11 +277,14 @@ pub fn load_sweep(path: &Path) -> Result<LoadedSweep, SweepError> {
             )
         })?);
     }
-    if !(sweep.stiff_dt_s.is_finite() && sweep.stiff_dt_s > 0.0) {
+    // Each row's duration checks the step count (`plan::row_scenario`); the range is checked
+    // here, so `stiff_dt_s = 1.0` is refused even before the rows are made.
+    let max_dt = crate::scenario::load::MAX_DT_S;
+    if !(sweep.stiff_dt_s.is_finite() && sweep.stiff_dt_s > 0.0 && sweep.stiff_dt_s <= max_dt) {
         return Err(bad(
             "stiff_dt_s",
-            sweep.stiff_dt_s.to_string(),
-            "must be finite and > 0",
+            format!("{:?}", sweep.stiff_dt_s),
+            &format!("must be in (0, {max_dt}] s, and give 1 to 1e8 steps over each row's run"),
         ));
     }
     for (name, values) in &sweep.grid {
@@ -276,8 +304,12 @@ pub fn load_sweep(path: &Path) -> Result<LoadedSweep, SweepError> {
         })?;
     }
     if let Some(r) = &sweep.random {
-        if r.samples == 0 {
-            return Err(bad("random.samples", "0".to_string(), "must be ≥ 1"));
+        if !(1..=MAX_SAMPLES).contains(&r.samples) {
+            return Err(bad(
+                "random.samples",
+                r.samples.to_string(),
+                &format!("must be in [1, {MAX_SAMPLES}]"),
+            ));
         }
         for (name, d) in &r.parameters {
             let field = format!("random.\"{name}\"");
@@ -335,11 +367,45 @@ pub fn load_sweep(path: &Path) -> Result<LoadedSweep, SweepError> {
             }
         }
     }
-    Ok(LoadedSweep {
+    let mut loaded = LoadedSweep {
         sweep,
         path: path.to_path_buf(),
         scenario_path,
         scenario_toml,
         variants,
-    })
+        rows: 0,
+        plan_hash: String::new(),
+    };
+    let sizes = || {
+        let mut s: Vec<String> = loaded
+            .sweep
+            .grid
+            .values()
+            .map(|v| v.len().to_string())
+            .collect();
+        if let Some(r) = &loaded.sweep.random {
+            s.push(format!("{} samples", r.samples));
+        }
+        s.push(format!("{} variants", loaded.variants.len()));
+        s.join(" × ")
+    };
+    loaded.rows = match super::plan::row_count(&loaded) {
+        None => {
+            return Err(bad(
+                "grid",
+                sizes(),
+                "the number of rows overflows: sweep fewer parameters or values",
+            ))
+        }
+        Some(n) if n > max_rows => {
+            return Err(bad(
+                "grid",
+                format!("{} = {n} rows", sizes()),
+                &format!("more than the {max_rows} allowed; pass `--max-rows {n}` if you mean it"),
+            ))
+        }
+        Some(n) => n,
+    };
+    loaded.plan_hash = super::plan::plan_hash(&loaded);
+    Ok(loaded)
 }

@@ -3,27 +3,37 @@
 //! order when the sweep completes, so the same sweep always ends with the same file. Merging
 //! shards is reading them all and writing the union in id order.
 
-use super::plan::{value_text, Row};
-use super::spec::SweepError;
+use super::plan::{row, value_text, Row};
+use super::spec::{LoadedSweep, SweepError};
 use crate::sim::RunResult;
 use crate::summary::MetricTable;
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::Path;
 
-/// The header of a sweep's table: `id`, `variant`, the parameters, then the result columns of
-/// the metric table ([`MetricTable::columns`]).
+/// The header of a sweep's table: `id`, `plan` (the plan hash, [`super::plan::plan_hash`]),
+/// `variant`, the parameters, then the result columns of the metric table
+/// ([`MetricTable::columns`]).
 pub fn header(param_names: &[String]) -> Vec<String> {
-    let mut h = vec!["id".to_string(), "variant".to_string()];
+    let mut h = vec!["id".to_string(), "plan".to_string(), "variant".to_string()];
     h.extend(param_names.iter().cloned());
     h.extend(MetricTable::standard().columns().map(str::to_string));
     h
 }
 
-/// The table row of `row`'s run (`Err` text: the run failed, and why, in the first result
-/// column), its results from `metrics`.
-pub fn record(row: &Row, result: &Result<RunResult, String>, metrics: &MetricTable) -> Vec<String> {
-    let mut r = vec![row.id.to_string(), row.variant.file_label().to_string()];
+/// The table row of `row`'s run in the sweep of plan hash `plan` (`Err` text: the run failed,
+/// and why, in the first result column), its results from `metrics`.
+pub fn record(
+    row: &Row,
+    plan: &str,
+    result: &Result<RunResult, String>,
+    metrics: &MetricTable,
+) -> Vec<String> {
+    let mut r = vec![
+        row.id.to_string(),
+        plan.to_string(),
+        row.variant.file_label().to_string(),
+    ];
     r.extend(row.params.iter().map(|(_, v)| value_text(v)));
     match result {
         Err(e) => {
@@ -62,7 +72,7 @@ fn table_err(path: &Path, message: impl Into<String>) -> SweepError {
 }
 
 /// Reads a table. A last line cut short (a run killed while writing it) is dropped; any other
-/// malformed line is an error.
+/// malformed line is an error, and so are two different rows with one id.
 pub fn read_table(path: &Path) -> Result<Table, SweepError> {
     let text = std::fs::read_to_string(path).map_err(|e| table_err(path, e.to_string()))?;
     // Only a final line without its newline can be a torn write.
@@ -89,9 +99,60 @@ pub fn read_table(path: &Path) -> Result<Table, SweepError> {
         let id: usize = fields[0]
             .parse()
             .map_err(|_| table_err(path, format!("line {}: id `{}`", n + 2, fields[0])))?;
+        if let Some(prev) = rows.get(&id) {
+            if *prev != fields {
+                return Err(table_err(
+                    path,
+                    format!("line {}: a second, different row with id {id}", n + 2),
+                ));
+            }
+        }
         rows.insert(id, fields);
     }
     Ok(Table { header, rows })
+}
+
+/// Checks that every row of `table` (read from `path`) belongs to `sweep`: its id is in the
+/// plan, it carries the sweep's plan hash, and its variant and parameter values are those the
+/// plan gives that id. The header is checked by the caller.
+pub fn check_table(sweep: &LoadedSweep, path: &Path, table: &Table) -> Result<(), SweepError> {
+    let foreign = |message: String| SweepError::Foreign {
+        path: path.to_path_buf(),
+        sweep: sweep.path.clone(),
+        message,
+    };
+    let plan_col = table
+        .column("plan")
+        .ok_or_else(|| foreign("it has no `plan` column (written before plan hashes)".into()))?;
+    for (&id, cells) in &table.rows {
+        if id >= sweep.rows {
+            return Err(foreign(format!(
+                "row {id} is outside the plan, which has rows 0 to {}",
+                sweep.rows.saturating_sub(1)
+            )));
+        }
+        let hash = cells.get(plan_col).map(String::as_str).unwrap_or("");
+        if hash != sweep.plan_hash {
+            return Err(foreign(format!(
+                "row {id} has plan hash `{hash}`, this sweep's is `{}`: it was written by another \
+                 sweep, or before this one's grid, random sample, variants, stiff_dt_s or base \
+                 scenario changed; run it into another --out, or remove the old table",
+                sweep.plan_hash
+            )));
+        }
+        let expected = row(sweep, id);
+        let mut want = vec![expected.variant.file_label().to_string()];
+        want.extend(expected.params.iter().map(|(_, v)| value_text(v)));
+        let got = cells.get(plan_col + 1..plan_col + 1 + want.len());
+        if got != Some(&want[..]) {
+            return Err(foreign(format!(
+                "row {id} has the values {:?}, the plan gives it {:?}",
+                got.unwrap_or_default(),
+                want
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Writes `table` to `path` in id order, whole or not at all.
