@@ -1,9 +1,11 @@
 //! The `arm-sim` command-line tool: parse the arguments, run the command, and turn an error into
-//! an `error: ...` message and an exit code (2 for bad input or usage, 1 for anything else).
+//! an `error: ...` message and an exit code (2 for bad input or usage, 3 for a declared limit
+//! breached, 1 for anything else; `arm-sim --help` lists them).
 
 mod cli;
 
 use clap::Parser;
+use std::io::Write;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -22,7 +24,8 @@ fn main() -> ExitCode {
     match cli::run(args) {
         Ok(code) => ExitCode::from(code),
         Err(e) => {
-            eprintln!("{}", cli::render_error(&e));
+            // Not `eprintln!`, which panics when standard error is closed.
+            let _ = writeln!(std::io::stderr(), "{}", cli::render_error(&e));
             ExitCode::from(cli::exit_code(&e))
         }
     }

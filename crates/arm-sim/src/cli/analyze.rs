@@ -1,6 +1,7 @@
 //! `arm-sim analyze`: load an actuator (preset or TOML file), apply gain overrides, and report its
 //! linear analysis; optionally write Bode plots and performance-limit maps as SVG.
 
+use crate::cli::out::outln;
 use anyhow::Context;
 use arm_sim::output::{create_dir_all, write_file_atomically};
 use arm_sim::report::{render_plots, ActuatorSource, AnalysisReport};
@@ -162,16 +163,16 @@ pub fn run(args: &AnalyzeArgs) -> anyhow::Result<()> {
                 .as_ref()
                 .map(|_| written.iter().map(|p| p.display().to_string()).collect()),
         };
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&out).context("cannot format the JSON")?
         );
     } else {
-        println!("{}", report.to_table());
+        outln!("{}", report.to_table());
         if args.plot.is_some() {
-            println!("\nwrote {} plot files:", written.len());
+            outln!("\nwrote {} plot files:", written.len());
             for p in &written {
-                println!("  {}", p.display());
+                outln!("  {}", p.display());
             }
         }
     }

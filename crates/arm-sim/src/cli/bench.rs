@@ -7,6 +7,7 @@
 //! only). The SEAs' share is the drive's time over the step's: the unpowered arm moves and
 //! touches differently, so the difference of the two steps also holds rapier's own extra work.
 
+use crate::cli::out::outln;
 use anyhow::Context;
 use arm_sim::scenario::load_scenario;
 use arm_sim::sim::{run, ArmWorld, RunOptions, Variant};
@@ -100,30 +101,36 @@ pub fn run_bench(args: &BenchArgs) -> anyhow::Result<()> {
                     "real_time_factor": s.world.duration_s / t})
             })
             .collect();
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(
                 &serde_json::json!({"scenario": s.name, "steps": steps, "dt_s": s.world.dt_s, "substeps": s.world.substeps, "repeat": repeat, "cases": v, "sea_share_of_step": sea / with})
             )?
         );
     } else {
-        println!(
+        outln!(
             "arm-sim bench: {} ({} steps of {} s, {} rapier sub-steps, median of {repeat})",
-            s.name, steps, s.world.dt_s, s.world.substeps
+            s.name,
+            steps,
+            s.world.dt_s,
+            s.world.substeps
         );
-        println!(
+        outln!(
             "{:28} {:>10} {:>12} {:>12}",
-            "", "µs/step", "steps/s", "× real time"
+            "",
+            "µs/step",
+            "steps/s",
+            "× real time"
         );
         for (n, t) in rows {
-            println!(
+            outln!(
                 "{n:28} {:>10.1} {:>12.0} {:>12.1}",
                 per_step(t),
                 steps as f64 / t,
                 s.world.duration_s / t
             );
         }
-        println!(
+        outln!(
             "SEAs' share of the physics step (drive time / step time): {:.1} %",
             100.0 * sea / with
         );

@@ -8,6 +8,7 @@
 
 mod analyze;
 mod bench;
+mod out;
 mod rig;
 mod run;
 mod spring;
@@ -15,16 +16,29 @@ mod sweep;
 
 use clap::{Parser, Subcommand};
 
-/// Exit code for bad input or usage: the same code clap uses for its own usage errors.
+/// Exit code for bad input or usage: the same code clap uses for its own usage errors. The
+/// codes are listed for users in [`EXIT_CODES_HELP`] (`--help`) and the README.
 pub const EXIT_BAD_INPUT: u8 = 2;
 /// Exit code for any other failure.
 pub const EXIT_FAILURE: u8 = 1;
 /// Exit code of `run` when the scenario ran but breached one of the limits it declares.
 pub const EXIT_LIMIT_BREACHED: u8 = 3;
 
+/// The exit codes, as `--help` states them (and the README).
+const EXIT_CODES_HELP: &str = "\
+Exit status:
+  0  success
+  2  bad input or usage: a scenario, URDF, actuator table or sweep file, a field, a flag
+     (the message names the file, the field, the value and the allowed range)
+  3  `run`: a limit the scenario declares was breached by the SEA arm
+  1  anything else: an output that cannot be written, outputs another arm-sim process is
+     writing, a sweep with failed rows, a run stopped by SIGINT/SIGTERM
+A closed standard output (`arm-sim run ... | head -1`) stops the printing only: the command
+still writes its files and exits with its own code.";
+
 /// Series elastic actuator analysis after M. Williamson, "Series Elastic Actuators" (MIT, 1995).
 #[derive(Debug, Parser)]
-#[command(name = "arm-sim", version, about, long_about = None)]
+#[command(name = "arm-sim", version, about, long_about = None, after_help = EXIT_CODES_HELP)]
 pub struct Cli {
     /// What to do.
     #[command(subcommand)]

@@ -1,6 +1,7 @@
 //! `arm-sim rig`: the chapter 6 experiments on the virtual test rig, with a Markdown report,
 //! a JSON summary and SVG plots.
 
+use crate::cli::out::outln;
 use anyhow::Context;
 use arm_sim::model::ArmModel;
 use arm_sim::output::{create_dir_all, write_file_atomically};
@@ -159,11 +160,11 @@ pub fn run_rig(args: &RigArgs) -> anyhow::Result<()> {
         write_file_atomically(&dir.join("report.md"), markdown.as_bytes())?;
     }
     if args.json {
-        println!("{json}");
+        outln!("{json}");
     } else {
-        println!("{markdown}");
+        outln!("{markdown}");
         if let Some(dir) = &args.out {
-            println!(
+            outln!(
                 "wrote {}/report.md, summary.json and the plots",
                 dir.display()
             );

@@ -1,6 +1,7 @@
 //! `arm-sim run`: run a scenario headless, print SEA beside the stiff baseline, write plots, a
 //! JSON summary and an MCAP log, and fail when a limit the scenario declares is breached.
 
+use crate::cli::out::{out, outln};
 use crate::cli::{UsageError, EXIT_LIMIT_BREACHED};
 use anyhow::Context;
 use arm_sim::output::{
@@ -160,8 +161,8 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
             write_outputs(dir, &summary, &json)?;
         }
         if !args.json {
-            print!("{}", render_table(&summary, &metrics));
-            println!();
+            out!("{}", render_table(&summary, &metrics));
+            outln!();
         }
         if !sea.breaches.is_empty() {
             for b in &sea.breaches {
@@ -177,7 +178,7 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
         } else {
             serde_json::Value::Array(summaries)
         };
-        println!("{}", serde_json::to_string_pretty(&value)?);
+        outln!("{}", serde_json::to_string_pretty(&value)?);
     }
     Ok(code)
 }

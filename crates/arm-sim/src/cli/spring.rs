@@ -1,6 +1,7 @@
 //! `arm-sim spring`: size a torsion spring (thesis section 5.3, eq 5.1–5.11).
 
 use super::positive_flag;
+use crate::cli::out::outln;
 use anyhow::Context;
 use arm_sim::spring::SpringReport;
 use clap::Args;
@@ -48,9 +49,9 @@ pub fn run(args: &SpringArgs) -> anyhow::Result<()> {
     })?;
     if args.json {
         let text = serde_json::to_string_pretty(&report).context("cannot format the JSON")?;
-        println!("{text}");
+        outln!("{text}");
     } else {
-        println!("{}", report.to_table());
+        outln!("{}", report.to_table());
     }
     Ok(())
 }

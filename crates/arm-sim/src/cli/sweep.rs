@@ -1,6 +1,7 @@
 //! `arm-sim sweep` and `arm-sim sweep-merge`: a scenario over a parameter grid or random sample,
 //! in parallel, sharded and resumable; the merged table; the safety-envelope report.
 
+use crate::cli::out::outln;
 use anyhow::Context;
 use arm_sim::output::{create_dir_all, refuse_overwriting_inputs, write_file_atomically};
 use arm_sim::sweep::envelope::envelope;
@@ -110,8 +111,8 @@ fn report(sweep: &arm_sim::sweep::LoadedSweep, table: &Table, dir: &Path) -> any
             .as_bytes(),
     )?;
     write_file_atomically(&dir.join("envelope.md"), md.as_bytes())?;
-    println!("{md}");
-    println!(
+    outln!("{md}");
+    outln!(
         "wrote {}/envelope.md, envelope.json and the plots",
         dir.display()
     );
@@ -137,9 +138,11 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<u8> {
             arm_sim::sweep::plan::row_scenario(&sweep, &r)?;
             n += 1;
         }
-        println!(
+        outln!(
             "sweep {}: {} rows ({n} in this shard), every one valid; plan {}",
-            sweep.sweep.name, sweep.rows, sweep.plan_hash
+            sweep.sweep.name,
+            sweep.rows,
+            sweep.plan_hash
         );
         return Ok(0);
     }
@@ -160,7 +163,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<u8> {
     let progress = bar(std::io::stderr().is_terminal());
     let outcome = pool.install(|| run_sweep(&sweep, &table_path, index, count, &progress))?;
     progress.finish_and_clear();
-    println!(
+    outln!(
         "sweep {}: {} rows in this shard, {} already done, {} run ({} failed); table {}",
         sweep.sweep.name,
         outcome.rows,
@@ -172,7 +175,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<u8> {
     if shard.is_none() {
         report(&sweep, &outcome.table, &dir)?;
     } else {
-        println!("merge the shards with `arm-sim sweep-merge` for the envelope report");
+        outln!("merge the shards with `arm-sim sweep-merge` for the envelope report");
     }
     Ok(failed_exit(&outcome.table, &table_path))
 }
@@ -222,7 +225,7 @@ pub fn run_merge(args: &MergeArgs) -> anyhow::Result<u8> {
     create_dir_all(&dir)?;
     let _lock = arm_sim::output::OutputLock::acquire(&out)?;
     write_table(&out, &merged)?;
-    println!(
+    outln!(
         "merged {} shards: {} of {} rows{}; table {}",
         tables.len(),
         merged.rows.len(),
