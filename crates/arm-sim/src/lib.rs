@@ -14,10 +14,12 @@
 //! - [`table`], [`output`]: readable tables, and files written whole or not at all.
 //! - [`overrides`]: dotted-path overrides of TOML values (actuator overrides, sweep parameters).
 //! - [`input_error`]: which errors are the caller's input being wrong (the CLI's exit code 2).
+//! - [`interrupt`]: SIGINT/SIGTERM stop a run at the next step, its log closed as interrupted.
 #![warn(missing_docs)]
 
 pub mod contact;
 pub mod input_error;
+pub mod interrupt;
 pub mod log;
 pub mod metrics;
 pub mod model;

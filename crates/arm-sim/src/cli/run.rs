@@ -53,6 +53,8 @@ struct Summary<'a> {
 
 /// Runs the command; `Ok(code)` is the exit code (limits breached or not).
 pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
+    // SIGINT/SIGTERM stop the run at its next step instead of killing it mid-log.
+    arm_sim::interrupt::install().context("cannot install the signal handlers")?;
     crate::cli::positive_flag("--compare-dt-s", args.compare_dt_s)?;
     if args.mcap.is_some() && args.scenarios.len() > 1 {
         return Err(UsageError(
@@ -128,6 +130,7 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
         .map(|what| OutputLock::acquire(&what))
         .collect::<Result<Vec<_>, _>>()?;
     let mut code = 0;
+    let mut interrupted = None;
     let mut summaries = Vec::new();
     let metrics = MetricTable::standard();
     for (path, scenario) in args.scenarios.iter().zip(&scenarios) {
@@ -144,11 +147,13 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
                 dt_s,
                 ..RunOptions::default()
             };
-            results.push(
-                run(scenario, &opts).with_context(|| {
-                    format!("running `{}` ({})", path.display(), variant.label())
-                })?,
-            );
+            let result = run(scenario, &opts)
+                .with_context(|| format!("running `{}` ({})", path.display(), variant.label()))?;
+            let stopped = result.interrupted_at_s.is_some();
+            results.push(result);
+            if stopped {
+                break;
+            }
         }
         let (sea, baselines) = results.split_first().context("no run")?;
         let summary = Summary {
@@ -164,13 +169,24 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
             out!("{}", render_table(&summary, &metrics));
             outln!();
         }
+        summaries.push(json);
+        if let Some(t) = results.iter().find_map(|r| r.interrupted_at_s) {
+            // What was measured so far is written (and printed below); the limits of a run cut
+            // short say nothing, and the later scenarios are not started.
+            interrupted = Some(format!(
+                "interrupted by a signal at {t:.4} s of `{}`: its results so far are written \
+                 (`interrupted_at_s` in the JSON, `status = interrupted` in the logs); later \
+                 scenarios were not run",
+                path.display()
+            ));
+            break;
+        }
         if !sea.breaches.is_empty() {
             for b in &sea.breaches {
                 eprintln!("{name}: limit breached: {b}");
             }
             code = EXIT_LIMIT_BREACHED;
         }
-        summaries.push(json);
     }
     if args.json {
         let value = if summaries.len() == 1 {
@@ -179,6 +195,9 @@ pub fn run_command(args: &RunArgs) -> anyhow::Result<u8> {
             serde_json::Value::Array(summaries)
         };
         outln!("{}", serde_json::to_string_pretty(&value)?);
+    }
+    if let Some(why) = interrupted {
+        anyhow::bail!(why);
     }
     Ok(code)
 }

@@ -41,6 +41,8 @@ pub enum RunStatus {
     Complete,
     /// The run stopped on an error.
     Aborted(String),
+    /// The run was stopped by a signal (SIGINT, SIGTERM) before its end; the text says where.
+    Interrupted(String),
 }
 
 impl From<WriteError> for LogError {
@@ -205,6 +207,10 @@ impl<W: Write + Seek> RunLog<W> {
             RunStatus::Aborted(why) => {
                 meta.insert("status".into(), "aborted".into());
                 meta.insert("error".into(), why.clone());
+            }
+            RunStatus::Interrupted(why) => {
+                meta.insert("status".into(), "interrupted".into());
+                meta.insert("reason".into(), why.clone());
             }
         }
         for (topic, n) in TOPICS.iter().zip(self.counts) {

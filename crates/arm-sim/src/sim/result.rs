@@ -65,6 +65,10 @@ pub struct RunResult {
     /// Steps whose SEA velocity prediction ended its Newton iteration unconverged
     /// (`SeaDrive::prediction_unconverged`): a health check of the coupling, expected to be 0.
     pub prediction_unconverged: u64,
+    /// When the run was stopped by SIGINT/SIGTERM, s (the results cover the run up to there);
+    /// absent from the JSON of a run that was not.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interrupted_at_s: Option<f64>,
     /// Wall-clock time of the stepping, s.
     pub wall_time_s: f64,
     /// The log written, if any.

@@ -72,6 +72,8 @@ pub struct Runner {
     gravity_ff: Vec<f64>,
     forces: Vec<f64>,
     diverged_at_s: Option<f64>,
+    /// When a stop was asked for ([`crate::interrupt`]), s: the run ended there.
+    interrupted_at_s: Option<f64>,
 }
 
 impl std::fmt::Debug for Runner {
@@ -121,6 +123,7 @@ impl Runner {
             gravity_ff: Vec::with_capacity(joints),
             forces: Vec::with_capacity(surfaces),
             diverged_at_s: None,
+            interrupted_at_s: None,
         })
     }
 
@@ -144,10 +147,19 @@ impl Runner {
         self.diverged_at_s
     }
 
-    /// Takes the next step and shows it, or `None` once the scenario's duration is reached or
-    /// the run has diverged.
+    /// When the run was stopped by SIGINT/SIGTERM ([`crate::interrupt`]), s, if it was.
+    pub fn interrupted_at_s(&self) -> Option<f64> {
+        self.interrupted_at_s
+    }
+
+    /// Takes the next step and shows it, or `None` once the scenario's duration is reached, the
+    /// run has diverged, or a stop was asked for ([`crate::interrupt`]).
     pub fn advance(&mut self) -> Result<Option<Frame<'_>>, SimError> {
         if self.step >= self.steps || self.diverged_at_s.is_some() {
+            return Ok(None);
+        }
+        if self.interrupted_at_s.is_some() || crate::interrupt::requested() {
+            self.interrupted_at_s = Some(self.step as f64 * self.dt_s);
             return Ok(None);
         }
         let world = &mut self.world;
@@ -266,15 +278,17 @@ pub fn run(scenario: &LoadedScenario, opts: &RunOptions) -> Result<RunResult, Si
         joints,
         breaches: Vec::new(),
         prediction_unconverged: world.drive.prediction_unconverged(),
+        interrupted_at_s: runner.interrupted_at_s(),
         wall_time_s: wall,
         log: None,
         series: series.finish(&measurements),
     };
     result.breaches = s.limits.check(&result);
     if let Some(l) = log {
-        let status = match diverged_at {
-            Some(t) => RunStatus::Aborted(format!("diverged at {t:.4} s")),
-            None => RunStatus::Complete,
+        let status = match (runner.interrupted_at_s(), diverged_at) {
+            (Some(t), _) => RunStatus::Interrupted(format!("stopped by a signal at {t:.4} s")),
+            (None, Some(t)) => RunStatus::Aborted(format!("diverged at {t:.4} s")),
+            (None, None) => RunStatus::Complete,
         };
         result.log = Some(l.into_log().close(status)?);
     }

@@ -113,6 +113,11 @@ pub fn run_sweep(
     let metrics = crate::summary::MetricTable::standard();
     todo.par_iter()
         .map(|&id| {
+            // Once a stop is asked for, no new row starts (the rows not run stay missing from
+            // the partial table, for a resume).
+            if crate::interrupt::requested() {
+                return Ok(());
+            }
             let row = row(sweep, id);
             let scenario = row_scenario(sweep, &row)?;
             let opts = RunOptions {
@@ -124,6 +129,10 @@ pub fn run_sweep(
                 ..RunOptions::default()
             };
             let result = run(&scenario, &opts).map_err(|e| e.to_string());
+            if result.as_ref().is_ok_and(|r| r.interrupted_at_s.is_some()) {
+                // Cut short: not this row's result. A resume runs it again.
+                return Ok(());
+            }
             if result.is_err() {
                 failed.fetch_add(1, Ordering::Relaxed);
             }
@@ -140,6 +149,9 @@ pub fn run_sweep(
         })
         .collect::<Result<Vec<()>, SweepError>>()?;
     drop(appender);
+    if crate::interrupt::requested() {
+        return Err(SweepError::Interrupted { partial });
+    }
     let table = read_table(&partial)?;
     write_table(table_path, &table)?;
     std::fs::remove_file(&partial).map_err(|e| SweepError::Table {

@@ -91,6 +91,12 @@ pub enum SweepError {
         /// What does not match.
         message: String,
     },
+    /// SIGINT/SIGTERM stopped the sweep; the rows it finished are in the partial table.
+    #[error("interrupted by a signal: the finished rows are in `{partial}`; run the same command again to resume")]
+    Interrupted {
+        /// The partial table.
+        partial: PathBuf,
+    },
     /// An output that cannot be written where it was asked for (another process holds it).
     #[error(transparent)]
     Output(#[from] crate::output::OutputError),
@@ -101,7 +107,7 @@ pub enum SweepError {
 impl crate::input_error::InputError for SweepError {
     fn is_input_error(&self) -> bool {
         match self {
-            SweepError::Table { .. } => false,
+            SweepError::Table { .. } | SweepError::Interrupted { .. } => false,
             SweepError::Output(e) => crate::input_error::InputError::is_input_error(e),
             _ => true,
         }
