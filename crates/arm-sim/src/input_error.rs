@@ -38,6 +38,16 @@ impl InputError for sea_joint::analysis::spring_design::SpringDesignError {
     }
 }
 
+/// A number as error messages show it: as Rust prints it, or in exponent form when it is very
+/// large or very small (`1e30`, not thirty-one digits).
+pub fn number(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        v.to_string()
+    }
+}
+
 /// Whether `e`, of a type that implements [`InputError`] (any other type says no), is the
 /// caller's input being wrong. It asks `e` alone, not its causes.
 pub fn is_input_error(e: &(dyn Error + 'static)) -> bool {

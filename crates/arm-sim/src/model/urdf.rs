@@ -86,6 +86,16 @@ pub(crate) fn check_structure(path: &Path, robot: &Robot) -> Result<String, Mode
 
 /// Parses and checks URDF `text`; `path` is used in messages.
 pub(crate) fn parse(path: &Path, text: &str) -> Result<ParsedUrdf, ModelError> {
+    let depth = element_depth(text, MAX_DEPTH);
+    if depth > MAX_DEPTH {
+        return Err(ModelError::MalformedUrdf {
+            path: path.to_path_buf(),
+            message: format!(
+                "its elements nest more than {MAX_DEPTH} deep (at least {depth}); a URDF needs \
+                 about five levels"
+            ),
+        });
+    }
     let robot = urdf_rs::read_from_string(text).map_err(|e| ModelError::MalformedUrdf {
         path: path.to_path_buf(),
         message: e.to_string(),
@@ -116,6 +126,70 @@ pub(crate) fn parse(path: &Path, text: &str) -> Result<ParsedUrdf, ModelError> {
         links,
         joints,
     })
+}
+
+/// The largest length a URDF may give (a size, a radius, an origin's offset), m: an arm is
+/// metres across; far larger sizes (1e19 to 1e30 m) made parry's contact search panic.
+pub const MAX_LENGTH_M: f64 = 1e3;
+/// The largest mass a URDF link may have, kg.
+pub const MAX_MASS_KG: f64 = 1e6;
+/// The largest moment of inertia a URDF link may have, kg·m² (a 1e6 kg body 1e3 m across).
+pub const MAX_INERTIA_KG_M2: f64 = 1e12;
+/// The deepest element nesting a URDF may have: a URDF needs about five levels
+/// (robot, link, collision, geometry, box); a file nested 30,000 deep overflowed the parser's
+/// stack.
+pub const MAX_DEPTH: usize = 64;
+
+/// How deep the elements of XML `text` nest, counted without parsing it (so without recursion):
+/// comments, processing instructions, declarations and CDATA are skipped, a quoted `>` inside a
+/// tag is not its end. Returns the depth once it exceeds `limit`, or the deepest seen.
+fn element_depth(text: &str, limit: usize) -> usize {
+    let b = text.as_bytes();
+    let (mut i, mut depth, mut deepest) = (0usize, 0usize, 0usize);
+    let find = |from: usize, pat: &[u8]| -> Option<usize> {
+        b.get(from..)?
+            .windows(pat.len())
+            .position(|w| w == pat)
+            .map(|p| from + p + pat.len())
+    };
+    while let Some(p) = b.get(i..).and_then(|r| r.iter().position(|&c| c == b'<')) {
+        i += p;
+        let rest = &b[i..];
+        if rest.starts_with(b"<!--") {
+            i = find(i + 4, b"-->").unwrap_or(b.len());
+        } else if rest.starts_with(b"<![CDATA[") {
+            i = find(i + 9, b"]]>").unwrap_or(b.len());
+        } else if rest.starts_with(b"<?") {
+            i = find(i + 2, b"?>").unwrap_or(b.len());
+        } else if rest.starts_with(b"<!") || rest.starts_with(b"</") {
+            if rest.starts_with(b"</") {
+                depth = depth.saturating_sub(1);
+            }
+            i = find(i + 2, b">").unwrap_or(b.len());
+        } else {
+            // An opening tag: to its `>`, past quoted attribute values.
+            let mut j = i + 1;
+            let mut quote = None;
+            while j < b.len() {
+                match (quote, b[j]) {
+                    (None, b'"' | b'\'') => quote = Some(b[j]),
+                    (Some(q), c) if c == q => quote = None,
+                    (None, b'>') => break,
+                    _ => {}
+                }
+                j += 1;
+            }
+            if b.get(j.wrapping_sub(1)) != Some(&b'/') {
+                depth += 1;
+                deepest = deepest.max(depth);
+                if depth > limit {
+                    return depth;
+                }
+            }
+            i = j + 1;
+        }
+    }
+    deepest
 }
 
 struct Ctx<'a> {
@@ -260,6 +334,20 @@ impl Ctx<'_> {
         }
     }
 
+    /// An offset (an origin's `xyz`), m: finite and within [`MAX_LENGTH_M`] of the origin.
+    fn offset3(&self, link: &str, field: &str, v: &[f64; 3]) -> Result<(), ModelError> {
+        if v.iter().all(|x| x.is_finite() && x.abs() <= MAX_LENGTH_M) {
+            Ok(())
+        } else {
+            Err(self.bad_link(
+                link,
+                field,
+                fmt3(v),
+                &format!("every component must be finite, in [-{MAX_LENGTH_M}, {MAX_LENGTH_M}] m"),
+            ))
+        }
+    }
+
     fn link(&self, l: &urdf_rs::Link, moving: bool) -> Result<LinkSpec, ModelError> {
         let name = l.name.as_str();
         let m = l.inertial.mass.value;
@@ -271,7 +359,15 @@ impl Ctx<'_> {
         if !m.is_finite() || m < 0.0 || (moving && m <= 0.0) {
             return Err(self.bad_link(name, "inertial/mass/@value", m, mass_rule));
         }
-        self.finite3(name, "inertial/origin/@xyz", &l.inertial.origin.xyz)?;
+        if m > MAX_MASS_KG {
+            return Err(self.bad_link(
+                name,
+                "inertial/mass/@value",
+                crate::input_error::number(m),
+                &format!("must be at most {MAX_MASS_KG:e} kg"),
+            ));
+        }
+        self.offset3(name, "inertial/origin/@xyz", &l.inertial.origin.xyz)?;
         self.finite3(name, "inertial/origin/@rpy", &l.inertial.origin.rpy)?;
         let i = &l.inertial.inertia;
         for (field, v) in [
@@ -282,12 +378,14 @@ impl Ctx<'_> {
             ("iyz", i.iyz),
             ("izz", i.izz),
         ] {
-            if !v.is_finite() {
+            if !(v.is_finite() && v.abs() <= MAX_INERTIA_KG_M2) {
                 return Err(self.bad_link(
                     name,
                     &format!("inertial/inertia/@{field}"),
-                    v,
-                    "must be finite",
+                    crate::input_error::number(v),
+                    &format!(
+                        "must be finite, in [-{MAX_INERTIA_KG_M2:e}, {MAX_INERTIA_KG_M2:e}] kg·m²"
+                    ),
                 ));
             }
         }
@@ -323,13 +421,18 @@ impl Ctx<'_> {
         let inertia_kg_m2 = rotate_tensor(&r, &tensor);
         for (k, c) in l.collision.iter().enumerate() {
             let field = |f: &str| format!("collision[{k}]/{f}");
-            self.finite3(name, &field("origin/@xyz"), &c.origin.xyz)?;
+            self.offset3(name, &field("origin/@xyz"), &c.origin.xyz)?;
             self.finite3(name, &field("origin/@rpy"), &c.origin.rpy)?;
             let positive = |f: &str, v: f64| -> Result<(), ModelError> {
-                if v.is_finite() && v > 0.0 {
+                if v.is_finite() && v > 0.0 && v <= MAX_LENGTH_M {
                     Ok(())
                 } else {
-                    Err(self.bad_link(name, &field(f), v, "must be finite and > 0"))
+                    Err(self.bad_link(
+                        name,
+                        &field(f),
+                        crate::input_error::number(v),
+                        &format!("must be in (0, {MAX_LENGTH_M}] m"),
+                    ))
                 }
             };
             match &c.geometry {
@@ -387,6 +490,14 @@ impl Ctx<'_> {
                 return Err(self.bad_joint(name, field, fmt3(v), "every component must be finite"));
             }
         }
+        if !j.origin.xyz.iter().all(|x| x.abs() <= MAX_LENGTH_M) {
+            return Err(self.bad_joint(
+                name,
+                "origin/@xyz",
+                fmt3(&j.origin.xyz),
+                &format!("every component must be in [-{MAX_LENGTH_M}, {MAX_LENGTH_M}] m"),
+            ));
+        }
         let (dmp, fr) = j
             .dynamics
             .as_ref()
@@ -415,7 +526,16 @@ impl Ctx<'_> {
             return Ok(parsed);
         }
         let axis = *j.axis.xyz;
-        let n = norm(axis);
+        // The plain norm overflows to infinity for components near 1e308 (and the axis became
+        // zero); then it is taken of the axis scaled to its largest component. Axes whose plain
+        // norm is finite keep exactly the plain normalisation.
+        let plain = norm(axis);
+        let big = axis.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let n = if plain.is_finite() || !big.is_finite() {
+            plain
+        } else {
+            big * norm(scale(axis, 1.0 / big))
+        };
         if !axis.iter().all(|x| x.is_finite()) || n < 1e-9 {
             return Err(self.bad_joint(
                 name,
@@ -424,7 +544,11 @@ impl Ctx<'_> {
                 "must be finite and not zero",
             ));
         }
-        parsed.axis = scale(axis, 1.0 / n);
+        parsed.axis = if plain.is_finite() {
+            scale(axis, 1.0 / n)
+        } else {
+            scale(scale(axis, 1.0 / big), big / n)
+        };
         let lim = &j.limit;
         let positive = |field: &str, v: f64| -> Result<(), ModelError> {
             if v.is_finite() && v > 0.0 {
@@ -463,7 +587,8 @@ impl Ctx<'_> {
 }
 
 fn fmt3(v: &[f64; 3]) -> String {
-    format!("\"{} {} {}\"", v[0], v[1], v[2])
+    let n = crate::input_error::number;
+    format!("\"{} {} {}\"", n(v[0]), n(v[1]), n(v[2]))
 }
 
 /// Whether `i` can be the inertia tensor of a body: `i = tr(S)·1 − S` for a second-moment

@@ -1,6 +1,7 @@
 //! Reading a scenario file and checking every number in it before anything runs.
 
 use super::schema::{Action, BodySpec, MaterialSpec, Scenario, ShapeSpec};
+use crate::input_error::number;
 use std::path::{Path, PathBuf};
 
 /// Something wrong with a scenario file.
@@ -112,6 +113,17 @@ pub fn step_problem(dt_s: f64, duration_s: f64) -> Option<String> {
     None
 }
 
+/// The largest gravity a scenario may give, m/s² (about 100 g): absurd values (1e308) ended as
+/// "load state is not finite" with no file or field.
+pub const MAX_GRAVITY_M_S2: f64 = 1e3;
+/// The largest size or distance from the origin a scenario may give, m: sizes around 1e19 to
+/// 1e30 m made parry's contact search panic.
+pub const MAX_LENGTH_M: f64 = 1e3;
+/// The largest mass of a free surface body, kg.
+pub const MAX_MASS_KG: f64 = 1e6;
+/// The largest speed of a free surface body, m/s.
+pub const MAX_SPEED_M_S: f64 = 1e3;
+
 /// Checks every number of a scenario; `path` is used in the messages.
 pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
     let bad = |field: String, value: String, reason: &str| ScenarioError::Invalid {
@@ -148,6 +160,38 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
     for (i, g) in s.world.gravity_m_s2.iter().enumerate() {
         finite(&format!("world.gravity_m_s2[{i}]"), *g)?;
     }
+    let g = &s.world.gravity_m_s2;
+    // Scaled first, so that the magnitude of huge components does not overflow.
+    let big = g.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if big > MAX_GRAVITY_M_S2
+        || (big > 0.0
+            && big * g.iter().map(|x| (x / big).powi(2)).sum::<f64>().sqrt() > MAX_GRAVITY_M_S2)
+    {
+        return Err(bad(
+            "world.gravity_m_s2".into(),
+            format!("[{}, {}, {}]", number(g[0]), number(g[1]), number(g[2])),
+            &format!("its magnitude must be at most {MAX_GRAVITY_M_S2} m/s² (about 100 g)"),
+        ));
+    }
+    // A length: finite and within MAX_LENGTH_M of zero (`lo` = 0 excluded for sizes).
+    let length = |field: &str, v: f64, size: bool| {
+        let ok = v.is_finite() && v.abs() <= MAX_LENGTH_M && (!size || v > 0.0);
+        if ok {
+            Ok(())
+        } else if size {
+            Err(bad(
+                field.to_string(),
+                v.to_string(),
+                &format!("must be in (0, {MAX_LENGTH_M}] m"),
+            ))
+        } else {
+            Err(bad(
+                field.to_string(),
+                v.to_string(),
+                &format!("must be in [-{MAX_LENGTH_M}, {MAX_LENGTH_M}] m"),
+            ))
+        }
+    };
     positive("world.dt_s", s.world.dt_s)?;
     positive("world.duration_s", s.world.duration_s)?;
     let steps = s.world.duration_s / s.world.dt_s;
@@ -186,16 +230,27 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
         .chain(&s.arm.base_rpy_rad)
         .enumerate()
     {
-        let field = if i < 3 {
-            format!("arm.base_position_m[{i}]")
+        if i < 3 {
+            length(&format!("arm.base_position_m[{i}]"), *v, false)?;
         } else {
-            format!("arm.base_rpy_rad[{}]", i - 3)
-        };
-        finite(&field, *v)?;
+            finite(&format!("arm.base_rpy_rad[{}]", i - 3), *v)?;
+        }
     }
     for (name, v) in &s.arm.initial_pose_rad {
         finite(&format!("arm.initial_pose_rad.{name}"), *v)?;
     }
+    let speeds = |field: &str, v: &[f64; 3]| {
+        for (k, x) in v.iter().enumerate() {
+            if !(x.is_finite() && x.abs() <= MAX_SPEED_M_S) {
+                return Err(bad(
+                    format!("{field}[{k}]"),
+                    number(*x),
+                    &format!("must be in [-{MAX_SPEED_M_S}, {MAX_SPEED_M_S}] m/s"),
+                ));
+            }
+        }
+        Ok(())
+    };
     let mut names = std::collections::BTreeSet::new();
     for (i, surf) in s.surfaces.iter().enumerate() {
         let f = |n: &str| format!("surfaces[{i}] ({}).{n}", surf.name);
@@ -207,7 +262,7 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
             ));
         }
         for (k, v) in surf.position_m.iter().enumerate() {
-            finite(&f(&format!("position_m[{k}]")), *v)?;
+            length(&f(&format!("position_m[{k}]")), *v, false)?;
         }
         for (k, v) in surf.rpy_rad.iter().enumerate() {
             finite(&f(&format!("rpy_rad[{k}]")), *v)?;
@@ -215,16 +270,16 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
         match surf.shape {
             ShapeSpec::Box { half_extents_m } => {
                 for (k, v) in half_extents_m.iter().enumerate() {
-                    positive(&f(&format!("shape.half_extents_m[{k}]")), *v)?;
+                    length(&f(&format!("shape.half_extents_m[{k}]")), *v, true)?;
                 }
             }
-            ShapeSpec::Sphere { radius_m } => positive(&f("shape.radius_m"), radius_m)?,
+            ShapeSpec::Sphere { radius_m } => length(&f("shape.radius_m"), radius_m, true)?,
             ShapeSpec::Cylinder {
                 radius_m,
                 half_height_m,
             } => {
-                positive(&f("shape.radius_m"), radius_m)?;
-                positive(&f("shape.half_height_m"), half_height_m)?;
+                length(&f("shape.radius_m"), radius_m, true)?;
+                length(&f("shape.half_height_m"), half_height_m, true)?;
             }
         }
         match &surf.material {
@@ -257,9 +312,14 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
                 velocity_m_s,
             } => {
                 positive(&f("body.mass_kg"), mass_kg)?;
-                for (k, v) in velocity_m_s.iter().enumerate() {
-                    finite(&f(&format!("body.velocity_m_s[{k}]")), *v)?;
+                if mass_kg > MAX_MASS_KG {
+                    return Err(bad(
+                        f("body.mass_kg"),
+                        number(mass_kg),
+                        &format!("must be in (0, {MAX_MASS_KG:e}] kg"),
+                    ));
                 }
+                speeds(&f("body.velocity_m_s"), &velocity_m_s)?;
             }
             BodySpec::EffectiveMass { velocity_m_s } => {
                 let is_region =
@@ -271,9 +331,7 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
                         "needs a `body:<region>` material, whose effective mass it takes",
                     ));
                 }
-                for (k, v) in velocity_m_s.iter().enumerate() {
-                    finite(&f(&format!("body.velocity_m_s[{k}]")), *v)?;
-                }
+                speeds(&f("body.velocity_m_s"), &velocity_m_s)?;
             }
             BodySpec::Fixed => {}
         }

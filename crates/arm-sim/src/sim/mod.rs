@@ -46,6 +46,25 @@ pub enum SimError {
         /// The name given.
         name: String,
     },
+    /// An initial angle outside the joint's limits in the URDF.
+    #[error(
+        "in scenario `{path}`: `arm.initial_pose_rad.{joint}` = {value} rad is outside the \
+         joint's limits in `{urdf}`: allowed [{lower}, {upper}] rad"
+    )]
+    PoseOutsideLimits {
+        /// The scenario file.
+        path: PathBuf,
+        /// The joint.
+        joint: String,
+        /// The angle given, rad.
+        value: f64,
+        /// The URDF's lower limit, rad.
+        lower: f64,
+        /// The URDF's upper limit, rad.
+        upper: f64,
+        /// The URDF.
+        urdf: PathBuf,
+    },
     /// An actuator's parameters.
     #[error("actuator of joint `{joint}`: {source}")]
     Actuator {
@@ -95,6 +114,7 @@ impl crate::input_error::InputError for SimError {
             SimError::Scenario(_)
                 | SimError::Model(_)
                 | SimError::UnknownJoint { .. }
+                | SimError::PoseOutsideLimits { .. }
                 | SimError::Actuator { .. }
                 | SimError::Contact { .. }
                 | SimError::World { .. }

@@ -149,12 +149,24 @@ impl ArmWorld {
             Variant::StiffOpenLoop => model = model.with_actuators(stiff_open_loop_baseline),
         }
         // Check names before building anything, so a typo is reported as the scenario's.
-        for name in s.arm.initial_pose_rad.keys() {
-            if model.joint(name).is_none() {
+        for (name, &angle) in &s.arm.initial_pose_rad {
+            let Some(joint) = model.joint(name) else {
                 return Err(SimError::UnknownJoint {
                     path: scenario.path.clone(),
                     field: format!("arm.initial_pose_rad.{name}"),
                     name: name.clone(),
+                });
+            };
+            // Outside its limits the joint starts in its limit and the run diverges, blaming
+            // the spring.
+            if !(joint.lower_rad..=joint.upper_rad).contains(&angle) {
+                return Err(SimError::PoseOutsideLimits {
+                    path: scenario.path.clone(),
+                    joint: name.clone(),
+                    value: angle,
+                    lower: joint.lower_rad,
+                    upper: joint.upper_rad,
+                    urdf: urdf.clone(),
                 });
             }
         }
