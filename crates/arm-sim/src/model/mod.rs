@@ -170,7 +170,32 @@ impl ArmModel {
         actuator_table: &Path,
     ) -> Result<Self, ModelError> {
         let parsed = urdf::read(urdf_path)?;
-        let mut table = actuators::read(actuator_table)?;
+        let table = actuators::read(actuator_table)?;
+        Self::assemble(urdf_path, actuator_table, parsed, table)
+    }
+
+    /// [`ArmModel::load_with_actuators`] from the two files' texts (`urdf_path` and
+    /// `actuator_table` name them in messages): the same checks without the files, for tools
+    /// and for fuzzing the readers (`fuzz/`).
+    pub fn from_texts(
+        urdf_path: &Path,
+        urdf_text: &str,
+        actuator_table: &Path,
+        table_text: &str,
+    ) -> Result<Self, ModelError> {
+        let parsed = urdf::parse(urdf_path, urdf_text)?;
+        let table = actuators::parse(actuator_table, table_text)?;
+        Self::assemble(urdf_path, actuator_table, parsed, table)
+    }
+
+    /// The model from a checked URDF and actuator table: every table entry names a revolute
+    /// joint, every revolute joint has an entry.
+    fn assemble(
+        urdf_path: &Path,
+        actuator_table: &Path,
+        parsed: urdf::ParsedUrdf,
+        mut table: std::collections::BTreeMap<String, ActuatorParams>,
+    ) -> Result<Self, ModelError> {
         for name in table.keys() {
             match parsed.joints.iter().find(|j| &j.name == name) {
                 None => {

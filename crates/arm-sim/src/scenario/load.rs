@@ -67,7 +67,13 @@ pub fn load_scenario(path: &Path) -> Result<LoadedScenario, ScenarioError> {
         path: path.to_path_buf(),
         source,
     })?;
-    let scenario: Scenario = toml::from_str(&text).map_err(|e| ScenarioError::Parse {
+    parse_scenario(path, &text)
+}
+
+/// [`load_scenario`] from the file's text (`path` names it in messages and is where its relative
+/// paths start): for tools, and for fuzzing the reader (`fuzz/`).
+pub fn parse_scenario(path: &Path, text: &str) -> Result<LoadedScenario, ScenarioError> {
+    let scenario: Scenario = toml::from_str(text).map_err(|e| ScenarioError::Parse {
         path: path.to_path_buf(),
         message: e.to_string(),
     })?;

@@ -5,6 +5,8 @@ pub mod load;
 pub mod schema;
 pub mod timeline;
 
-pub use load::{load_scenario, step_problem, validate, LoadedScenario, ScenarioError};
+pub use load::{
+    load_scenario, parse_scenario, step_problem, validate, LoadedScenario, ScenarioError,
+};
 pub use schema::*;
 pub use timeline::JointTimeline;

@@ -10,5 +10,5 @@ pub mod table;
 
 pub use plan::{plan, row, row_count, rows, Row};
 pub use run::{run_sweep, SweepOutcome};
-pub use spec::{load_sweep, load_sweep_limited, LoadedSweep, SweepError, SweepFile};
+pub use spec::{load_sweep, load_sweep_limited, parse_sweep, LoadedSweep, SweepError, SweepFile};
 pub use table::{merge, read_table, write_table, Table};

@@ -235,7 +235,13 @@ pub fn load_sweep_limited(path: &Path, max_rows: usize) -> Result<LoadedSweep, S
         path: path.to_path_buf(),
         source,
     })?;
-    let sweep: SweepFile = toml::from_str(&text).map_err(|e| SweepError::Parse {
+    parse_sweep(path, &text, max_rows)
+}
+
+/// [`load_sweep_limited`] from the sweep file's text (`path` names it in messages; the base
+/// scenario is read from disk, relative to it): for tools, and for fuzzing the reader (`fuzz/`).
+pub fn parse_sweep(path: &Path, text: &str, max_rows: usize) -> Result<LoadedSweep, SweepError> {
+    let sweep: SweepFile = toml::from_str(text).map_err(|e| SweepError::Parse {
         path: path.to_path_buf(),
         message: e.to_string(),
     })?;
