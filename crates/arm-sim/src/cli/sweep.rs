@@ -123,9 +123,6 @@ fn report(sweep: &arm_sim::sweep::LoadedSweep, table: &Table, dir: &Path) -> any
 /// any row of the table failed (after the table and the report are written).
 pub fn run(args: &SweepArgs) -> anyhow::Result<u8> {
     let sweep = load(&args.sweep, args.max_rows)?;
-    // SIGINT/SIGTERM: no new row starts, the rows running stop at their next step, and the
-    // finished rows stay in the partial table for a resume.
-    arm_sim::interrupt::install().context("cannot install the signal handlers")?;
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
     if args.jobs == Some(0) {
         return Err(super::UsageError("invalid value 0 for `--jobs`".to_string()).into());
@@ -149,6 +146,10 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<u8> {
         );
         return Ok(0);
     }
+    // SIGINT/SIGTERM: no new row starts, the rows running stop at their next step, and the
+    // finished rows stay in the partial table for a resume. (Not for --dry-run, which has no
+    // step to stop at: there the default action ends it.)
+    arm_sim::interrupt::install().context("cannot install the signal handlers")?;
     let (index, count) = shard.unwrap_or((0, 1));
     let table_path = match shard {
         Some((i, n)) => dir.join(format!("results.shard-{i}-of-{n}.csv")),
