@@ -90,3 +90,100 @@ pub fn shipped_scenario(name: &str) -> String {
             &format!("{:?}", urdf.display().to_string()),
         )
 }
+
+// Seeded mutations of input files, for the mutation tests (reader_mutations, cli_mutants).
+
+/// splitmix64, as the sweeps use: the same mutants everywhere.
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    pub fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+pub const EXTREMES: [&str; 16] = [
+    "1e308",
+    "-1e308",
+    "nan",
+    "inf",
+    "-inf",
+    "0",
+    "-0.0",
+    "1e-300",
+    "1e19",
+    "1e30",
+    "-1e25",
+    "9223372036854775807",
+    "18446744073709551616",
+    "1e-12",
+    "\"x\"",
+    "[]",
+];
+
+/// Byte ranges of the numbers in `text` (a digit run with its sign, point and exponent).
+fn numbers(text: &str) -> Vec<(usize, usize)> {
+    let b = text.as_bytes();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < b.len() {
+        if b[i].is_ascii_digit()
+            && (i == 0 || !b[i - 1].is_ascii_alphanumeric() && b[i - 1] != b'_')
+        {
+            let start = if i > 0 && b[i - 1] == b'-' { i - 1 } else { i };
+            let mut j = i;
+            while j < b.len()
+                && (b[j].is_ascii_digit() || matches!(b[j], b'.' | b'e' | b'E' | b'-' | b'+'))
+            {
+                j += 1;
+            }
+            out.push((start, j));
+            i = j;
+        } else {
+            i += 1;
+        }
+    }
+    out
+}
+
+pub fn mutate(text: &str, rng: &mut Rng) -> String {
+    let nums = numbers(text);
+    if rng.below(2) == 0 && !nums.is_empty() {
+        // A field mutation: one number (XML attributes hold several; either way one value).
+        let (a, b) = nums[rng.below(nums.len())];
+        let v = EXTREMES[rng.below(EXTREMES.len())];
+        let v = if text.trim_start().starts_with('<') {
+            v.trim_matches('"')
+        } else {
+            v
+        };
+        return format!("{}{v}{}", &text[..a], &text[b..]);
+    }
+    let mut bytes = text.as_bytes().to_vec();
+    for _ in 0..1 + rng.below(4) {
+        let at = rng.below(bytes.len());
+        match rng.below(4) {
+            0 => bytes[at] ^= 1 << rng.below(7),
+            1 => bytes.insert(at, b"[]{}=\"<>/.,#\n0-9eE "[rng.below(19)]),
+            2 => {
+                bytes.remove(at);
+            }
+            _ => {
+                let end = (at + 1 + rng.below(64)).min(bytes.len());
+                let piece = bytes[at..end].to_vec();
+                bytes.splice(at..at, piece);
+            }
+        }
+        if bytes.is_empty() {
+            break;
+        }
+    }
+    String::from_utf8_lossy(&bytes).into_owned()
+}
