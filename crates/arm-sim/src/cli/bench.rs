@@ -9,6 +9,7 @@
 //! and touches differently, so it is a reference for rapier's cost, not a difference to take.
 //! Reading the clock costs about 0.1 µs a step, inside the runner's time.
 
+use crate::cli::out::outln;
 use anyhow::Context;
 use arm_sim::scenario::load_scenario;
 use arm_sim::sim::{run, ArmWorld, RunOptions, Variant};
@@ -106,7 +107,7 @@ pub fn run_bench(args: &BenchArgs) -> anyhow::Result<()> {
                     "real_time_factor": s.world.duration_s / t})
             })
             .collect();
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(&serde_json::json!({
                 "scenario": s.name, "steps": steps, "dt_s": s.world.dt_s,
@@ -115,23 +116,26 @@ pub fn run_bench(args: &BenchArgs) -> anyhow::Result<()> {
             }))?
         );
     } else {
-        println!(
+        outln!(
             "arm-sim bench: {} ({} steps of {} s, {} rapier sub-steps, median of {repeat})",
-            s.name, steps, s.world.dt_s, s.world.substeps
+            s.name,
+            steps,
+            s.world.dt_s,
+            s.world.substeps
         );
-        println!(
+        outln!(
             "{:36} {:>10} {:>12} {:>12}",
             "", "µs/step", "steps/s", "× real time"
         );
         for (n, t) in rows {
-            println!(
+            outln!(
                 "{n:36} {:>10.2} {:>12.0} {:>12.1}",
                 per_step(t),
                 steps as f64 / t,
                 s.world.duration_s / t
             );
         }
-        println!(
+        outln!(
             "SEA drive: {:.1} % of the physics step; the runner's own overhead: {:.1} % of it",
             100.0 * drive / step,
             100.0 * overhead / step

@@ -1,6 +1,7 @@
 //! `arm-sim converge`: each scenario's step settings against a converged reference, as a table
 //! (see `arm_sim::convergence`).
 
+use crate::cli::out::{out, outln};
 use crate::cli::UsageError;
 use anyhow::Context;
 use arm_sim::convergence::{
@@ -125,9 +126,9 @@ pub fn run(args: &ConvergeArgs) -> anyhow::Result<()> {
             .with_context(|| format!("writing {}", path.display()))?;
     }
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&rows)?);
+        outln!("{}", serde_json::to_string_pretty(&rows)?);
     } else {
-        print!("{text}");
+        out!("{text}");
     }
     Ok(())
 }

@@ -1,12 +1,13 @@
 //! `arm-sim sweep` and `arm-sim sweep-merge`: a scenario over a parameter grid or random sample,
 //! in parallel, sharded and resumable; the merged table; the safety-envelope report.
 
+use crate::cli::out::outln;
 use anyhow::Context;
-use arm_sim::output::{create_dir_all, write_file_atomically};
+use arm_sim::output::{create_dir_all, refuse_overwriting_inputs, write_file_atomically};
 use arm_sim::sweep::envelope::envelope;
 use arm_sim::sweep::run::param_names;
 use arm_sim::sweep::table::header;
-use arm_sim::sweep::{load_sweep, merge, read_table, run_sweep, write_table, SweepError, Table};
+use arm_sim::sweep::{merge, read_table, run_sweep, write_table, SweepError, Table};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
@@ -24,9 +25,16 @@ pub struct SweepArgs {
     /// `--shard $SLURM_ARRAY_TASK_ID/N`.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
-    /// Output folder (default: out/sweep-NAME). Rows already in its table are not run again.
+    /// Output folder (default: out/sweep-NAME). Rows already in its table are not run again
+    /// (they must be this sweep's: same plan hash and values).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Allow a sweep of more than 100,000 rows (up to N).
+    #[arg(long, value_name = "N")]
+    pub max_rows: Option<usize>,
+    /// Check every row and print the row count and the plan hash; run nothing, write nothing.
+    #[arg(long)]
+    pub dry_run: bool,
 }
 
 /// Arguments of `arm-sim sweep-merge`.
@@ -40,6 +48,16 @@ pub struct MergeArgs {
     /// Output folder for results.csv and the envelope report (default: out/sweep-NAME).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Allow a sweep of more than 100,000 rows (up to N).
+    #[arg(long, value_name = "N")]
+    pub max_rows: Option<usize>,
+}
+
+fn load(path: &Path, max_rows: Option<usize>) -> Result<arm_sim::sweep::LoadedSweep, SweepError> {
+    arm_sim::sweep::load_sweep_limited(
+        path,
+        max_rows.unwrap_or(arm_sim::sweep::plan::DEFAULT_MAX_ROWS),
+    )
 }
 
 fn parse_shard(s: &str) -> Result<(usize, usize), SweepError> {
@@ -68,6 +86,17 @@ fn bar(visible: bool) -> ProgressBar {
     b
 }
 
+/// The files a sweep writes into `dir` besides its envelope plots: its table (and the table's
+/// partial file) and the report.
+fn outputs(dir: &Path, table: &Path) -> Vec<PathBuf> {
+    vec![
+        table.to_path_buf(),
+        arm_sim::output::partial_path(table),
+        dir.join("envelope.md"),
+        dir.join("envelope.json"),
+    ]
+}
+
 /// Writes the envelope report of `table` into `dir` and prints its table.
 fn report(sweep: &arm_sim::sweep::LoadedSweep, table: &Table, dir: &Path) -> anyhow::Result<()> {
     let env = envelope(sweep, table).context("cannot draw the envelope plots")?;
@@ -82,17 +111,18 @@ fn report(sweep: &arm_sim::sweep::LoadedSweep, table: &Table, dir: &Path) -> any
             .as_bytes(),
     )?;
     write_file_atomically(&dir.join("envelope.md"), md.as_bytes())?;
-    println!("{md}");
-    println!(
+    outln!("{md}");
+    outln!(
         "wrote {}/envelope.md, envelope.json and the plots",
         dir.display()
     );
     Ok(())
 }
 
-/// Runs `arm-sim sweep`.
-pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
-    let sweep = load_sweep(&args.sweep)?;
+/// Runs `arm-sim sweep`; `Ok` holds the exit code: [`EXIT_FAILURE`](super::EXIT_FAILURE) when
+/// any row of the table failed (after the table and the report are written).
+pub fn run(args: &SweepArgs) -> anyhow::Result<u8> {
+    let sweep = load(&args.sweep, args.max_rows)?;
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
     if args.jobs == Some(0) {
         return Err(super::UsageError("invalid value 0 for `--jobs`".to_string()).into());
@@ -101,17 +131,35 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("out/sweep-{}", sweep.sweep.name)));
-    // Every row is checked before the folder is made.
-    let rows = arm_sim::sweep::plan(&sweep);
-    for r in &rows {
-        arm_sim::sweep::plan::row_scenario(&sweep, r)?;
+    if args.dry_run {
+        let (index, count) = shard.unwrap_or((0, 1));
+        let mut n = 0;
+        for r in arm_sim::sweep::plan::shard(&sweep, index, count) {
+            arm_sim::sweep::plan::row_scenario(&sweep, &r)?;
+            n += 1;
+        }
+        outln!(
+            "sweep {}: {} rows ({n} in this shard), every one valid; plan {}",
+            sweep.sweep.name,
+            sweep.rows,
+            sweep.plan_hash
+        );
+        return Ok(0);
     }
-    create_dir_all(&dir)?;
+    // SIGINT/SIGTERM: no new row starts, the rows running stop at their next step, and the
+    // finished rows stay in the partial table for a resume. (Not for --dry-run, which has no
+    // step to stop at: there the default action ends it.)
+    arm_sim::interrupt::install().context("cannot install the signal handlers")?;
     let (index, count) = shard.unwrap_or((0, 1));
     let table_path = match shard {
         Some((i, n)) => dir.join(format!("results.shard-{i}-of-{n}.csv")),
         None => dir.join("results.csv"),
     };
+    refuse_overwriting_inputs(
+        outputs(&dir, &table_path).iter().map(PathBuf::as_path),
+        &[sweep.path.clone(), sweep.scenario_path.clone()],
+    )?;
+    // `run_sweep` checks every row before it makes the folder.
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))
         .build()
@@ -119,7 +167,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     let progress = bar(std::io::stderr().is_terminal());
     let outcome = pool.install(|| run_sweep(&sweep, &table_path, index, count, &progress))?;
     progress.finish_and_clear();
-    println!(
+    outln!(
         "sweep {}: {} rows in this shard, {} already done, {} run ({} failed); table {}",
         sweep.sweep.name,
         outcome.rows,
@@ -131,37 +179,57 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     if shard.is_none() {
         report(&sweep, &outcome.table, &dir)?;
     } else {
-        println!("merge the shards with `arm-sim sweep-merge` for the envelope report");
+        outln!("merge the shards with `arm-sim sweep-merge` for the envelope report");
     }
-    Ok(())
+    Ok(failed_exit(&outcome.table, &table_path))
 }
 
-/// Runs `arm-sim sweep-merge`.
-pub fn run_merge(args: &MergeArgs) -> anyhow::Result<()> {
-    let sweep = load_sweep(&args.sweep)?;
+/// Exit 1, with a word on stderr, when any row of `table` failed.
+fn failed_exit(table: &Table, path: &Path) -> u8 {
+    let failed = arm_sim::sweep::run::failed_rows(table);
+    if failed == 0 {
+        return 0;
+    }
+    eprintln!(
+        "error: {failed} of {} rows failed; their `status` in `{}` says why",
+        table.rows.len(),
+        path.display()
+    );
+    super::EXIT_FAILURE
+}
+
+/// Runs `arm-sim sweep-merge`; `Ok` holds the exit code, as for [`run`].
+pub fn run_merge(args: &MergeArgs) -> anyhow::Result<u8> {
+    let sweep = load(&args.sweep, args.max_rows)?;
     let head = header(&param_names(&sweep));
     let mut tables = Vec::new();
     for p in &args.shards {
         let t = read_table(p)?;
         if t.header != head {
-            return Err(SweepError::Table {
+            return Err(SweepError::Foreign {
                 path: p.clone(),
-                message: format!("its columns are not those of `{}`", args.sweep.display()),
+                sweep: args.sweep.clone(),
+                message: "its columns are not this sweep's".to_string(),
             }
             .into());
         }
+        arm_sim::sweep::table::check_table(&sweep, p, &t)?;
         tables.push((p.clone(), t));
     }
     let merged = merge(&tables)?;
-    let expected = arm_sim::sweep::plan(&sweep).len();
+    let expected = sweep.rows;
     let dir = args
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("out/sweep-{}", sweep.sweep.name)));
-    create_dir_all(&dir)?;
     let out = dir.join("results.csv");
+    let mut inputs = vec![sweep.path.clone(), sweep.scenario_path.clone()];
+    inputs.extend(args.shards.iter().cloned());
+    refuse_overwriting_inputs(outputs(&dir, &out).iter().map(PathBuf::as_path), &inputs)?;
+    create_dir_all(&dir)?;
+    let _lock = arm_sim::output::OutputLock::acquire(&out)?;
     write_table(&out, &merged)?;
-    println!(
+    outln!(
         "merged {} shards: {} of {} rows{}; table {}",
         tables.len(),
         merged.rows.len(),
@@ -173,5 +241,6 @@ pub fn run_merge(args: &MergeArgs) -> anyhow::Result<()> {
         },
         out.display()
     );
-    report(&sweep, &merged, &dir)
+    report(&sweep, &merged, &dir)?;
+    Ok(failed_exit(&merged, &out))
 }

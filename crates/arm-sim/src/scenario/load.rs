@@ -1,6 +1,7 @@
 //! Reading a scenario file and checking every number in it before anything runs.
 
 use super::schema::{Action, BodySpec, MaterialSpec, Scenario, ShapeSpec};
+use crate::input_error::number;
 use std::path::{Path, PathBuf};
 
 /// Something wrong with a scenario file.
@@ -66,7 +67,13 @@ pub fn load_scenario(path: &Path) -> Result<LoadedScenario, ScenarioError> {
         path: path.to_path_buf(),
         source,
     })?;
-    let scenario: Scenario = toml::from_str(&text).map_err(|e| ScenarioError::Parse {
+    parse_scenario(path, &text)
+}
+
+/// [`load_scenario`] from the file's text (`path` names it in messages and is where its relative
+/// paths start): for tools, and for fuzzing the reader (`fuzz/`).
+pub fn parse_scenario(path: &Path, text: &str) -> Result<LoadedScenario, ScenarioError> {
+    let scenario: Scenario = toml::from_str(text).map_err(|e| ScenarioError::Parse {
         path: path.to_path_buf(),
         message: e.to_string(),
     })?;
@@ -76,6 +83,52 @@ pub fn load_scenario(path: &Path) -> Result<LoadedScenario, ScenarioError> {
         path: path.to_path_buf(),
     })
 }
+
+/// The most physics steps a run may take: beyond it the time series of one run alone take
+/// gigabytes.
+pub const MAX_STEPS: f64 = 1e8;
+
+/// The longest physics step, s, at which contact still resolves.
+pub const MAX_DT_S: f64 = 0.01;
+
+/// What is wrong with stepping a run of `duration_s` (s) at `dt_s` (s) instead of the
+/// scenario's own step (a baseline's or a sweep's stiff step), or `None`: the step must be
+/// finite, in (0, [`MAX_DT_S`]], and give between one and [`MAX_STEPS`] steps.
+pub fn step_problem(dt_s: f64, duration_s: f64) -> Option<String> {
+    if !(dt_s.is_finite() && dt_s > 0.0) {
+        return Some("must be finite and > 0".into());
+    }
+    if dt_s > MAX_DT_S {
+        return Some(format!(
+            "must be at most {MAX_DT_S} s for contact to resolve"
+        ));
+    }
+    let steps = duration_s / dt_s;
+    if steps < 1.0 {
+        return Some(format!(
+            "is longer than the run ({duration_s} s): it would take no step"
+        ));
+    }
+    if steps > MAX_STEPS {
+        return Some(format!(
+            "gives {steps:.3e} steps over the run's {duration_s} s, more than {MAX_STEPS:e}; \
+             allowed: [{:e}, {MAX_DT_S}] s",
+            duration_s / MAX_STEPS
+        ));
+    }
+    None
+}
+
+/// The largest gravity a scenario may give, m/s² (about 100 g): absurd values (1e308) ended as
+/// "load state is not finite" with no file or field.
+pub const MAX_GRAVITY_M_S2: f64 = 1e3;
+/// The largest size or distance from the origin a scenario may give, m: sizes around 1e19 to
+/// 1e30 m made parry's contact search panic.
+pub const MAX_LENGTH_M: f64 = 1e3;
+/// The largest mass of a free surface body, kg.
+pub const MAX_MASS_KG: f64 = 1e6;
+/// The largest speed of a free surface body, m/s.
+pub const MAX_SPEED_M_S: f64 = 1e3;
 
 /// Checks every number of a scenario; `path` is used in the messages.
 pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
@@ -103,9 +156,48 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
             ))
         }
     };
+    if let Some(reason) = crate::output::file_name_problem(&s.name) {
+        return Err(bad(
+            "name".into(),
+            format!("{:?}", s.name),
+            &format!("{reason}; {}", crate::output::FILE_NAME_RULE),
+        ));
+    }
     for (i, g) in s.world.gravity_m_s2.iter().enumerate() {
         finite(&format!("world.gravity_m_s2[{i}]"), *g)?;
     }
+    let g = &s.world.gravity_m_s2;
+    // Scaled first, so that the magnitude of huge components does not overflow.
+    let big = g.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if big > MAX_GRAVITY_M_S2
+        || (big > 0.0
+            && big * g.iter().map(|x| (x / big).powi(2)).sum::<f64>().sqrt() > MAX_GRAVITY_M_S2)
+    {
+        return Err(bad(
+            "world.gravity_m_s2".into(),
+            format!("[{}, {}, {}]", number(g[0]), number(g[1]), number(g[2])),
+            &format!("its magnitude must be at most {MAX_GRAVITY_M_S2} m/s² (about 100 g)"),
+        ));
+    }
+    // A length: finite and within MAX_LENGTH_M of zero (`lo` = 0 excluded for sizes).
+    let length = |field: &str, v: f64, size: bool| {
+        let ok = v.is_finite() && v.abs() <= MAX_LENGTH_M && (!size || v > 0.0);
+        if ok {
+            Ok(())
+        } else if size {
+            Err(bad(
+                field.to_string(),
+                v.to_string(),
+                &format!("must be in (0, {MAX_LENGTH_M}] m"),
+            ))
+        } else {
+            Err(bad(
+                field.to_string(),
+                v.to_string(),
+                &format!("must be in [-{MAX_LENGTH_M}, {MAX_LENGTH_M}] m"),
+            ))
+        }
+    };
     positive("world.dt_s", s.world.dt_s)?;
     positive("world.duration_s", s.world.duration_s)?;
     let steps = s.world.duration_s / s.world.dt_s;
@@ -116,7 +208,7 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
             "must be at least one step (world.dt_s)",
         ));
     }
-    if steps > 1e8 {
+    if steps > MAX_STEPS {
         return Err(bad(
             "world.duration_s".into(),
             s.world.duration_s.to_string(),
@@ -130,7 +222,7 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
             "must be between 1 and 64",
         ));
     }
-    if s.world.dt_s > 0.01 {
+    if s.world.dt_s > MAX_DT_S {
         return Err(bad(
             "world.dt_s".into(),
             s.world.dt_s.to_string(),
@@ -144,16 +236,27 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
         .chain(&s.arm.base_rpy_rad)
         .enumerate()
     {
-        let field = if i < 3 {
-            format!("arm.base_position_m[{i}]")
+        if i < 3 {
+            length(&format!("arm.base_position_m[{i}]"), *v, false)?;
         } else {
-            format!("arm.base_rpy_rad[{}]", i - 3)
-        };
-        finite(&field, *v)?;
+            finite(&format!("arm.base_rpy_rad[{}]", i - 3), *v)?;
+        }
     }
     for (name, v) in &s.arm.initial_pose_rad {
         finite(&format!("arm.initial_pose_rad.{name}"), *v)?;
     }
+    let speeds = |field: &str, v: &[f64; 3]| {
+        for (k, x) in v.iter().enumerate() {
+            if !(x.is_finite() && x.abs() <= MAX_SPEED_M_S) {
+                return Err(bad(
+                    format!("{field}[{k}]"),
+                    number(*x),
+                    &format!("must be in [-{MAX_SPEED_M_S}, {MAX_SPEED_M_S}] m/s"),
+                ));
+            }
+        }
+        Ok(())
+    };
     let mut names = std::collections::BTreeSet::new();
     for (i, surf) in s.surfaces.iter().enumerate() {
         let f = |n: &str| format!("surfaces[{i}] ({}).{n}", surf.name);
@@ -165,7 +268,7 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
             ));
         }
         for (k, v) in surf.position_m.iter().enumerate() {
-            finite(&f(&format!("position_m[{k}]")), *v)?;
+            length(&f(&format!("position_m[{k}]")), *v, false)?;
         }
         for (k, v) in surf.rpy_rad.iter().enumerate() {
             finite(&f(&format!("rpy_rad[{k}]")), *v)?;
@@ -173,16 +276,16 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
         match surf.shape {
             ShapeSpec::Box { half_extents_m } => {
                 for (k, v) in half_extents_m.iter().enumerate() {
-                    positive(&f(&format!("shape.half_extents_m[{k}]")), *v)?;
+                    length(&f(&format!("shape.half_extents_m[{k}]")), *v, true)?;
                 }
             }
-            ShapeSpec::Sphere { radius_m } => positive(&f("shape.radius_m"), radius_m)?,
+            ShapeSpec::Sphere { radius_m } => length(&f("shape.radius_m"), radius_m, true)?,
             ShapeSpec::Cylinder {
                 radius_m,
                 half_height_m,
             } => {
-                positive(&f("shape.radius_m"), radius_m)?;
-                positive(&f("shape.half_height_m"), half_height_m)?;
+                length(&f("shape.radius_m"), radius_m, true)?;
+                length(&f("shape.half_height_m"), half_height_m, true)?;
             }
         }
         match &surf.material {
@@ -215,9 +318,14 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
                 velocity_m_s,
             } => {
                 positive(&f("body.mass_kg"), mass_kg)?;
-                for (k, v) in velocity_m_s.iter().enumerate() {
-                    finite(&f(&format!("body.velocity_m_s[{k}]")), *v)?;
+                if mass_kg > MAX_MASS_KG {
+                    return Err(bad(
+                        f("body.mass_kg"),
+                        number(mass_kg),
+                        &format!("must be in (0, {MAX_MASS_KG:e}] kg"),
+                    ));
                 }
+                speeds(&f("body.velocity_m_s"), &velocity_m_s)?;
             }
             BodySpec::EffectiveMass { velocity_m_s } => {
                 let is_region =
@@ -229,9 +337,7 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
                         "needs a `body:<region>` material, whose effective mass it takes",
                     ));
                 }
-                for (k, v) in velocity_m_s.iter().enumerate() {
-                    finite(&f(&format!("body.velocity_m_s[{k}]")), *v)?;
-                }
+                speeds(&f("body.velocity_m_s"), &velocity_m_s)?;
             }
             BodySpec::Fixed => {}
         }
