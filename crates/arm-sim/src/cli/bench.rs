@@ -125,7 +125,10 @@ pub fn run_bench(args: &BenchArgs) -> anyhow::Result<()> {
         );
         outln!(
             "{:36} {:>10} {:>12} {:>12}",
-            "", "µs/step", "steps/s", "× real time"
+            "",
+            "µs/step",
+            "steps/s",
+            "× real time"
         );
         for (n, t) in rows {
             outln!(
