@@ -414,32 +414,27 @@ impl ArmWorld {
 
     fn step_with(&mut self, seas: bool) -> Result<(), SimError> {
         let drive = &mut self.drive;
-        let Some(times) = self.phase_times.as_mut() else {
-            return self
-                .physics
-                .step_with(|params, bodies, multibody_joints| {
-                    if seas {
-                        drive.apply(params, bodies, multibody_joints)?;
-                    }
-                    Ok::<(), SimError>(())
-                })
-                .map(|_| ());
-        };
-        let t0 = std::time::Instant::now();
-        let (mut t1, mut t2) = (t0, t0);
+        // The clock is read only when timing was asked for (`phase_times`).
+        let timing = self.phase_times.is_some();
+        let clock = || timing.then(std::time::Instant::now);
+        let t0 = clock();
+        let (mut t1, mut t2) = (None, None);
         let stepped = self.physics.step_with(|params, bodies, multibody_joints| {
-            t1 = std::time::Instant::now();
+            t1 = clock();
             if seas {
                 drive.apply(params, bodies, multibody_joints)?;
             }
-            t2 = std::time::Instant::now();
+            t2 = clock();
             Ok::<(), SimError>(())
         });
-        let t3 = std::time::Instant::now();
-        times.steps += 1;
-        times.contacts_s += (t1 - t0).as_secs_f64();
-        times.drive_s += (t2 - t1).as_secs_f64();
-        times.rapier_s += (t3 - t2).as_secs_f64();
+        if let (Some(times), Some(t0), Some(t1), Some(t2)) = (self.phase_times.as_mut(), t0, t1, t2)
+        {
+            let t3 = std::time::Instant::now();
+            times.steps += 1;
+            times.contacts_s += (t1 - t0).as_secs_f64();
+            times.drive_s += (t2 - t1).as_secs_f64();
+            times.rapier_s += (t3 - t2).as_secs_f64();
+        }
         stepped.map(|_| ())
     }
 
