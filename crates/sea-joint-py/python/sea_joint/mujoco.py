@@ -40,6 +40,11 @@ where a constraint is active on a SEA DOF the energy balance holds only approxim
 refused.
 
 ``mujoco`` is imported only when a :class:`SeaActuators` is made.
+
+The same SEA in MuJoCo's own loop, declared in MJCF: the native actuator plugin
+``sea_joint.sea`` (``crates/sea-joint-mujoco``, built for MuJoCo :data:`MUJOCO_VERSION`); load it
+with :func:`load_plugin` before compiling a model that uses it. Its torques equal
+:class:`SeaActuators`' bit for bit (``docs/mujoco-plugin.md``).
 """
 
 from __future__ import annotations
@@ -51,7 +56,17 @@ import numpy.typing as npt
 
 from ._sea_joint import ActuatorParams, Command, Coupler, SeaJoint
 
-__all__ = ["SeaActuators"]
+__all__ = ["SeaActuators", "MUJOCO_VERSION", "PLUGIN_ENV", "PLUGIN_NAME", "load_plugin", "plugin_path"]
+
+#: The MuJoCo version the plugin library is built for (its plugin ABI); pinned, and what
+#: ``pip install sea-joint[mujoco]`` installs.
+MUJOCO_VERSION = "4.1.0"
+#: The plugin's name in MJCF (``<plugin plugin="sea_joint.sea" .../>``).
+PLUGIN_NAME = "sea_joint.sea"
+#: Environment variable naming the plugin library's path.
+PLUGIN_ENV = "SEA_JOINT_MUJOCO_PLUGIN"
+_PLUGIN_FILE = "libsea_joint_mujoco.so"
+_loaded: Optional[str] = None
 
 ParamsArg = Union[ActuatorParams, Sequence[ActuatorParams], Mapping[str, ActuatorParams]]
 
@@ -64,6 +79,45 @@ def _mujoco() -> Any:
             "sea_joint.mujoco needs the mujoco package: pip install mujoco"
         ) from e
     return mujoco
+
+
+def plugin_path() -> str:
+    """The path of the plugin library ``libsea_joint_mujoco.so``: ``$SEA_JOINT_MUJOCO_PLUGIN`` if
+    set, else the copy next to this package (a wheel that bundles it). ``FileNotFoundError``
+    (saying how to build it) when neither exists."""
+    import os  # noqa: PLC0415
+
+    env = os.environ.get(PLUGIN_ENV)
+    candidates = [env] if env else []
+    candidates.append(os.path.join(os.path.dirname(os.path.abspath(__file__)), _PLUGIN_FILE))
+    for c in candidates:
+        if os.path.isfile(c):
+            return os.path.abspath(c)
+    raise FileNotFoundError(
+        f"the MuJoCo plugin library {_PLUGIN_FILE} is not at {candidates}: build it with "
+        f"MUJOCO_DIR=<the mujoco package folder> cargo build --release -p sea-joint-mujoco "
+        f"and set {PLUGIN_ENV}=target/release/{_PLUGIN_FILE} (docs/mujoco-plugin.md)"
+    )
+
+
+def load_plugin(path: Optional[str] = None) -> str:
+    """Registers the ``sea_joint.sea`` actuator plugin with MuJoCo (``mj_loadPluginLibrary``) and
+    returns the library's path; ``path`` defaults to :func:`plugin_path`. Loading again is a
+    no-op. ``RuntimeError`` when the installed ``mujoco`` is not :data:`MUJOCO_VERSION` (the
+    plugin's struct layout is that version's ABI)."""
+    global _loaded
+    mj = _mujoco()
+    if mj.__version__ != MUJOCO_VERSION:
+        raise RuntimeError(
+            f"the sea_joint.sea plugin is built for MuJoCo {MUJOCO_VERSION}, "
+            f"this is MuJoCo {mj.__version__}: pip install mujoco=={MUJOCO_VERSION}"
+        )
+    if _loaded is not None:
+        return _loaded
+    lib = plugin_path() if path is None else path
+    mj.mj_loadPluginLibrary(lib)
+    _loaded = lib
+    return lib
 
 
 def _full_inertia(mj: Any, model: Any, data: Any) -> np.ndarray:
