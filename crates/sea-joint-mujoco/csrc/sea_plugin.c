@@ -35,7 +35,7 @@ extern void sea_mj_string_free(char* s);
 /* The configuration attributes, in MJCF <config key=... value=.../>. */
 static const char* const kAttributes[] = {
     "preset", "toml", "set", "gear_ratio", "spring_stiffness_nm_per_rad", "current_limit_a",
-    "lossless", "passive", "seed", "command",
+    "lossless", "passive", "seed", "command", "preload",
 };
 #define SEA_MJ_NATTR ((int)(sizeof(kAttributes) / sizeof(kAttributes[0])))
 
@@ -64,6 +64,7 @@ typedef struct {
   int nv;
   size_t len;            /* sea_joint_state_len() */
   int ctrl_mode;
+  int preload_gravity;   /* placement: spring carrying qfrc_bias (preload="gravity") */
   uint64_t seed;
   int* actuator;         /* [n] actuator ids, ascending */
   int* dof;              /* [n] DOF of each actuator's hinge */
@@ -87,8 +88,8 @@ static const char* attr(const mjModel* m, int instance, const char* key) {
 }
 
 /* Parses seed and command; on error writes a message naming the attribute and returns -1. */
-static int parse_scalars(const mjModel* m, int instance, uint64_t* seed, int* mode, char* err,
-                         size_t err_len) {
+static int parse_scalars(const mjModel* m, int instance, uint64_t* seed, int* mode,
+                         int* preload_gravity, char* err, size_t err_len) {
   const char* s = attr(m, instance, "seed");
   *seed = 0;
   if (s) {
@@ -114,6 +115,18 @@ static int parse_scalars(const mjModel* m, int instance, uint64_t* seed, int* mo
       snprintf(err, err_len,
                SEA_MJ_PLUGIN_NAME ": attribute 'command' = '%s': expected 'torque' (ctrl is "
                "the torque on the load, N*m) or 'position' (ctrl is the target angle, rad)", c);
+      return -1;
+    }
+  }
+  const char* p = attr(m, instance, "preload");
+  *preload_gravity = 0;
+  if (p) {
+    if (strcmp(p, "gravity") == 0) {
+      *preload_gravity = 1;
+    } else if (strcmp(p, "none") != 0) {
+      snprintf(err, err_len,
+               SEA_MJ_PLUGIN_NAME ": attribute 'preload' = '%s': expected 'none' (spring relaxed "
+               "when the joints are placed) or 'gravity' (spring carrying qfrc_bias)", p);
       return -1;
     }
   }
@@ -234,9 +247,9 @@ static int validate(const mjModel* m, int instance) {
   char err[1024];
   int n = 0;
   uint64_t seed;
-  int mode;
+  int mode, preload;
   if (check_model(m, instance, 0, &n, err, sizeof err) != 0 ||
-      parse_scalars(m, instance, &seed, &mode, err, sizeof err) != 0) {
+      parse_scalars(m, instance, &seed, &mode, &preload, err, sizeof err) != 0) {
     mju_error("%s", err);
     return -1;
   }
@@ -290,7 +303,7 @@ static SeaInstance* instance_new(const mjModel* m, int instance, char* err, size
   s->n = n;
   s->nv = m->nv;
   s->len = sea_joint_state_len();
-  if (parse_scalars(m, instance, &s->seed, &s->ctrl_mode, err, err_len) != 0) {
+  if (parse_scalars(m, instance, &s->seed, &s->ctrl_mode, &s->preload_gravity, err, err_len) != 0) {
     goto fail;
   }
   params = make_params(m, instance, err, err_len);
@@ -443,6 +456,10 @@ static void sea_compute(const mjModel* m, mjData* d, int instance, int capabilit
       st = sea_joint_command_off(j);
       if (st == SEA_OK) {
         st = sea_joint_reset(j, &at, true, s->seed + (uint64_t)k);
+      }
+      if (st == SEA_OK && s->preload_gravity) {
+        /* At rest, the spring twisted to carry the hinge's bias force (gravity, at rest). */
+        st = sea_joint_reset_holding(j, at.load_angle_rad, d->qfrc_bias[s->dof[k]]);
       }
     }
     if (st == SEA_OK) {

@@ -116,6 +116,15 @@ def load_plugin(path: Optional[str] = None) -> str:
         return _loaded
     lib = plugin_path() if path is None else path
     mj.mj_loadPluginLibrary(lib)
+    # A library built without MUJOCO_DIR loads but registers nothing: ask it.
+    import ctypes  # noqa: PLC0415
+
+    slot = ctypes.c_int32(-1)
+    if ctypes.CDLL(lib).sea_joint_mujoco_register(ctypes.byref(slot)) != 0:
+        raise RuntimeError(
+            f"{lib} was built without MuJoCo (MUJOCO_DIR unset), so it holds no plugin: rebuild "
+            f"it with MUJOCO_DIR=<the mujoco package folder> cargo build --release -p sea-joint-mujoco"
+        )
     _loaded = lib
     return lib
 
