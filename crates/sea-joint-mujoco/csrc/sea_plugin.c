@@ -70,6 +70,8 @@ typedef struct {
   int* dof;              /* [n] DOF of each actuator's hinge */
   int* qpos;             /* [n] qpos address of each hinge */
   SeaJoint** joints;     /* [n] scratch handles */
+  double* held;          /* [n*L] the state each handle holds (valid where held_ok[k]) */
+  int* held_ok;          /* [n] */
   SeaCoupler* coupler;
   double* q;             /* [n] */
   double* qd;            /* [n] */
@@ -278,6 +280,8 @@ static void instance_free(SeaInstance* s) {
   free(s->dof);
   free(s->qpos);
   free(s->joints);
+  free(s->held);
+  free(s->held_ok);
   free(s->q);
   free(s->qd);
   free(s->dv);
@@ -315,6 +319,8 @@ static SeaInstance* instance_new(const mjModel* m, int instance, char* err, size
   s->dof = (int*)calloc(nn, sizeof(int));
   s->qpos = (int*)calloc(nn, sizeof(int));
   s->joints = (SeaJoint**)calloc(nn, sizeof(SeaJoint*));
+  s->held = (double*)calloc(nn * s->len, sizeof(double));
+  s->held_ok = (int*)calloc(nn, sizeof(int));
   s->q = (double*)calloc(nn, sizeof(double));
   s->qd = (double*)calloc(nn, sizeof(double));
   s->dv = (double*)calloc(nn, sizeof(double));
@@ -322,7 +328,7 @@ static SeaInstance* instance_new(const mjModel* m, int instance, char* err, size
   s->w = (double*)calloc(nn * nn, sizeof(double));
   s->unit = (double*)calloc(nn * nv, sizeof(double));
   s->solved = (double*)calloc(nn * nv, sizeof(double));
-  if (!s->actuator || !s->dof || !s->qpos || !s->joints || !s->q || !s->qd || !s->dv ||
+  if (!s->actuator || !s->dof || !s->qpos || !s->joints || !s->held || !s->held_ok || !s->q || !s->qd || !s->dv ||
       !s->tau || !s->w || !s->unit || !s->solved) {
     snprintf(err, err_len, SEA_MJ_PLUGIN_NAME ": out of memory");
     goto fail;
@@ -444,9 +450,15 @@ static void sea_compute(const mjModel* m, mjData* d, int instance, int capabilit
     if (m->actuator_ctrllimited[a]) {
       ctrl = mju_clip(ctrl, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
     }
-    SeaStatus st;
+    SeaStatus st = SEA_OK;
+    const mjtNum* from = committed + (size_t)k * len;
     if (placed) {
-      st = sea_joint_set_state(j, committed + (size_t)k * len, len);
+      /* The handle usually holds this state already (the step it computed last, since
+       * committed); restoring only when it does not saves the state's checks. Equal bits give
+       * equal steps: set_state replays bit for bit the joint the state was read from. */
+      if (!s->held_ok[k] || memcmp(s->held + (size_t)k * len, from, sizeof(mjtNum) * len) != 0) {
+        st = sea_joint_set_state(j, from, len);
+      }
     } else {
       SeaJointReset at = {0};
       at.load_angle_rad = s->q[k] - 0.5 * dt * s->qd[k];
@@ -462,6 +474,7 @@ static void sea_compute(const mjModel* m, mjData* d, int instance, int capabilit
         st = sea_joint_reset_holding(j, at.load_angle_rad, d->qfrc_bias[s->dof[k]]);
       }
     }
+    s->held_ok[k] = 0; /* stepped below: what it holds is known again after get_state */
     if (st == SEA_OK) {
       st = s->ctrl_mode == SEA_MJ_CTRL_POSITION ? sea_joint_command_position(j, ctrl, 0, 0)
                                                 : sea_joint_command_torque(j, ctrl);
@@ -481,6 +494,8 @@ static void sea_compute(const mjModel* m, mjData* d, int instance, int capabilit
       mju_error(SEA_MJ_PLUGIN_NAME ": %s", sea_last_error_message());
       return;
     }
+    memcpy(s->held + (size_t)k * len, pending + (size_t)k * len, sizeof(mjtNum) * len);
+    s->held_ok[k] = 1;
     state[SEA_MJ_HEADER + k] = s->tau[k];
     d->actuator_force[s->actuator[k]] = s->tau[k];
   }
