@@ -447,6 +447,11 @@ static void sea_compute(const mjModel* m, mjData* d, int instance, int capabilit
     SeaJoint* j = s->joints[k];
     int a = s->actuator[k];
     mjtNum ctrl = d->ctrl[a];
+    if (!(ctrl == ctrl) || ctrl - ctrl != 0) {
+      /* Non-finite: MuJoCo has warned (mjWARN_BADCTRL) and zeroes its own actuators' controls
+       * for the step; do the same rather than fail the step. */
+      ctrl = 0;
+    }
     if (m->actuator_ctrllimited[a]) {
       ctrl = mju_clip(ctrl, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
     }

@@ -321,3 +321,67 @@ def test_load_plugin_is_idempotent_and_path_is_found():
     assert Path(sjm.plugin_path()).is_file()
     assert sjm.load_plugin() == sjm.load_plugin()
     assert mujoco.__version__ == sjm.MUJOCO_VERSION
+
+
+def test_step1_step2_equals_step():
+    m = mujoco.MjModel.from_xml_string(chain_xml('<config key="seed" value="4"/>'))
+    a, b = mujoco.MjData(m), mujoco.MjData(m)
+    for u in controls(500, 2, seed=8):
+        a.ctrl[:] = u
+        mujoco.mj_step(m, a)
+        mujoco.mj_step1(m, b)
+        b.ctrl[:] = u
+        mujoco.mj_step2(m, b)
+        assert np.array_equal(a.qpos, b.qpos) and np.array_equal(a.plugin_state, b.plugin_state)
+
+
+def test_toml_attribute_reads_an_actuator_file(tmp_path):
+    """The preset written to a file and named by `toml` gives the preset's run, bit for bit."""
+    path = tmp_path / "actuator.toml"
+    path.write_text(sj.ActuatorParams.preset("williamson1995").to_toml())
+    ctrl = controls(400, 2, seed=6)
+    runs = []
+    for cfg in ('<config key="preset" value="williamson1995"/>', f'<config key="toml" value="{path}"/>'):
+        m = mujoco.MjModel.from_xml_string(chain_xml(cfg))
+        runs.append(run(m, mujoco.MjData(m), ctrl))
+    assert np.array_equal(runs[0], runs[1])
+
+
+def test_one_instance_per_actuator_runs_and_replays():
+    """Inline configs make one instance per actuator (each its own coupled step)."""
+    xml = chain_xml(actuators=False).replace("</mujoco>", """
+  <extension><plugin plugin="sea_joint.sea"/></extension>
+  <actuator>
+    <plugin plugin="sea_joint.sea" joint="shoulder"><config key="seed" value="1"/></plugin>
+    <plugin plugin="sea_joint.sea" joint="elbow"><config key="command" value="position"/></plugin>
+  </actuator>
+</mujoco>""")
+    m = mujoco.MjModel.from_xml_string(xml)
+    assert m.nplugin == 2
+    d = mujoco.MjData(m)
+    ctrl = controls(600, 2, seed=2)
+    run(m, d, ctrl[:300])
+    s = get_state(m, d, FULL | mujoco.mjtState.mjSTATE_WARMSTART)
+    first = run(m, d, ctrl[300:])
+    mujoco.mj_setState(m, d, s, FULL | mujoco.mjtState.mjSTATE_WARMSTART)
+    assert np.array_equal(first, run(m, d, ctrl[300:]))
+    assert np.all(np.isfinite(first))
+
+
+def test_non_finite_ctrl_is_zero_not_a_crash():
+    """MuJoCo warns about a NaN ctrl and zeroes its own actuators' controls; the plugin takes
+    it as 0 too."""
+    m = mujoco.MjModel.from_xml_string(chain_xml())
+    a, b = mujoco.MjData(m), mujoco.MjData(m)
+    a.ctrl[:] = [np.nan, 0.0]
+    b.ctrl[:] = [0.0, 0.0]
+    mujoco.mj_step(m, a)
+    mujoco.mj_step(m, b)
+    assert np.array_equal(a.actuator_force, b.actuator_force)
+    assert np.array_equal(a.qpos, b.qpos)
+
+
+def test_slide_joint_is_refused():
+    xml = chain_xml().replace('<joint name="elbow" type="hinge"', '<joint name="elbow" type="slide"')
+    with pytest.raises(ValueError, match="actuator 'a_elbow' must act on a hinge joint"):
+        mujoco.MjModel.from_xml_string(xml)
