@@ -385,3 +385,23 @@ def test_slide_joint_is_refused():
     xml = chain_xml().replace('<joint name="elbow" type="hinge"', '<joint name="elbow" type="slide"')
     with pytest.raises(ValueError, match="actuator 'a_elbow' must act on a hinge joint"):
         mujoco.MjModel.from_xml_string(xml)
+
+
+def test_finite_difference_derivatives_leave_the_state_alone():
+    """mjd_transitionFD steps perturbed copies of the state (plugin_state included) and restores
+    it: the plugin's state and the following steps are as without it. (B, the ctrl derivative,
+    is zero at a 1e-6 perturbation: the torque command goes through the 8-bit current command
+    and acts on the load only through the spring, so it is not asserted.)"""
+    m = mujoco.MjModel.from_xml_string(chain_xml('<config key="seed" value="3"/>', floor=False))
+    a, b = mujoco.MjData(m), mujoco.MjData(m)
+    ctrl = controls(200, 2, seed=12)
+    run(m, a, ctrl)
+    run(m, b, ctrl)
+    before = a.plugin_state.copy()
+    A = np.zeros((2 * m.nv + m.na, 2 * m.nv + m.na))
+    B = np.zeros((2 * m.nv + m.na, m.nu))
+    mujoco.mjd_transitionFD(m, a, 1e-6, 1, A, B, None, None)
+    assert np.array_equal(a.plugin_state, before)
+    assert np.all(np.isfinite(A)) and np.all(np.isfinite(B))
+    assert np.any(A[m.nv :, : m.nv] != 0)  # d(qvel')/d(qpos): gravity and the SEA springs
+    assert np.array_equal(run(m, a, ctrl[:50]), run(m, b, ctrl[:50]))
