@@ -67,6 +67,9 @@ typedef struct {
   int preload_gravity;   /* placement: spring carrying qfrc_bias (preload="gravity") */
   uint64_t seed;
   int* actuator;         /* [n] actuator ids, ascending */
+  int* out;              /* [n] their force outputs (actuator_outadr) */
+  int* ctrl;             /* [n] their controls (actuator_ctrladr) */
+  double* saved_force;   /* [nout] actuator_force across the nested pass */
   int* dof;              /* [n] DOF of each actuator's hinge */
   int* qpos;             /* [n] qpos address of each hinge */
   SeaJoint** joints;     /* [n] scratch handles */
@@ -170,7 +173,7 @@ static int check_model(const mjModel* m, int instance, int actuators, int* n_out
     return -1;
   }
   int n = 0;
-  for (int i = 0; i < m->nu; i++) {
+  for (int i = 0; i < m->nactuator; i++) {
     if (m->actuator_plugin[i] != instance) {
       continue;
     }
@@ -191,7 +194,7 @@ static int check_model(const mjModel* m, int instance, int actuators, int* n_out
                label);
       return -1;
     }
-    const mjtNum* gear = m->actuator_gear + 6 * i;
+    const mjtNum* gear = m->actuator_gear + 6 * m->actuator_outadr[i];
     if (gear[0] != 1 || gear[1] != 0 || gear[2] != 0 || gear[3] != 0 || gear[4] != 0 ||
         gear[5] != 0) {
       snprintf(err, err_len,
@@ -277,6 +280,9 @@ static void instance_free(SeaInstance* s) {
   }
   sea_coupler_free(s->coupler);
   free(s->actuator);
+  free(s->out);
+  free(s->ctrl);
+  free(s->saved_force);
   free(s->dof);
   free(s->qpos);
   free(s->joints);
@@ -316,6 +322,9 @@ static SeaInstance* instance_new(const mjModel* m, int instance, char* err, size
   }
   size_t nv = (size_t)(m->nv > 0 ? m->nv : 1), nn = (size_t)n;
   s->actuator = (int*)calloc(nn, sizeof(int));
+  s->out = (int*)calloc(nn, sizeof(int));
+  s->ctrl = (int*)calloc(nn, sizeof(int));
+  s->saved_force = (double*)calloc((size_t)(m->nout > 0 ? m->nout : 1), sizeof(double));
   s->dof = (int*)calloc(nn, sizeof(int));
   s->qpos = (int*)calloc(nn, sizeof(int));
   s->joints = (SeaJoint**)calloc(nn, sizeof(SeaJoint*));
@@ -328,18 +337,20 @@ static SeaInstance* instance_new(const mjModel* m, int instance, char* err, size
   s->w = (double*)calloc(nn * nn, sizeof(double));
   s->unit = (double*)calloc(nn * nv, sizeof(double));
   s->solved = (double*)calloc(nn * nv, sizeof(double));
-  if (!s->actuator || !s->dof || !s->qpos || !s->joints || !s->held || !s->held_ok || !s->q || !s->qd || !s->dv ||
+  if (!s->actuator || !s->out || !s->ctrl || !s->saved_force || !s->dof || !s->qpos || !s->joints || !s->held || !s->held_ok || !s->q || !s->qd || !s->dv ||
       !s->tau || !s->w || !s->unit || !s->solved) {
     snprintf(err, err_len, SEA_MJ_PLUGIN_NAME ": out of memory");
     goto fail;
   }
   int k = 0;
-  for (int i = 0; i < m->nu; i++) {
+  for (int i = 0; i < m->nactuator; i++) {
     if (m->actuator_plugin[i] != instance) {
       continue;
     }
     int jnt = m->actuator_trnid[2 * i];
     s->actuator[k] = i;
+    s->out[k] = m->actuator_outadr[i];
+    s->ctrl[k] = m->actuator_ctrladr[i];
     s->dof[k] = m->jnt_dofadr[jnt];
     s->qpos[k] = m->jnt_qposadr[jnt];
     /* Unit right-hand sides for mj_solveM: row k is e_{dof k}. */
@@ -407,7 +418,7 @@ static void sea_compute(const mjModel* m, mjData* d, int instance, int capabilit
   if (g_nested == d) {
     /* The nested pass: what every force but the SEAs' does. */
     for (int k = 0; k < n; k++) {
-      d->actuator_force[s->actuator[k]] = 0;
+      d->actuator_force[s->out[k]] = 0;
     }
     return;
   }
@@ -417,13 +428,19 @@ static void sea_compute(const mjModel* m, mjData* d, int instance, int capabilit
   mjtNum* committed = state + SEA_MJ_HEADER + n;
   mjtNum* pending = committed + (size_t)n * len;
 
-  /* 1. dv_other = dt * qacc with every sea_joint.sea force at zero. */
+  /* 1. dv_other = dt * qacc with every sea_joint.sea force at zero. The nested
+   * mj_fwdActuation recomputes every force output (the built-in ones to the same values) and
+   * zeroes the SEA ones, including those of instances computed earlier in this pass: the
+   * outputs are put back as they were before it. */
+  const size_t nout = (size_t)m->nout;
+  memcpy(s->saved_force, d->actuator_force, sizeof(mjtNum) * nout);
   const mjData* outer = g_nested;
   g_nested = d;
   mj_fwdActuation(m, d);
   mj_fwdAcceleration(m, d);
   mj_fwdConstraint(m, d);
   g_nested = outer;
+  memcpy(d->actuator_force, s->saved_force, sizeof(mjtNum) * nout);
   for (int k = 0; k < n; k++) {
     s->q[k] = d->qpos[s->qpos[k]];
     s->qd[k] = d->qvel[s->dof[k]];
@@ -443,17 +460,23 @@ static void sea_compute(const mjModel* m, mjData* d, int instance, int capabilit
    * with the link, spring untwisted, command off, noise seeded with seed + k), into the
    * pending area. */
   const int placed = state[SEA_MJ_PLACED] == 1;
+  /* As mj_fwdActuation treats its own controls: clamped to ctrlrange (unless clampctrl is
+   * disabled), and all taken as 0 if any is bad (NaN, inf or huge: MuJoCo warns,
+   * mjWARN_BADCTRL). */
+  int bad_ctrl = 0;
+  for (int i = 0; i < m->nu; i++) {
+    if (mju_isBad(d->ctrl[i])) {
+      bad_ctrl = 1;
+      break;
+    }
+  }
+  const int clamp = !(m->opt.disableflags & mjDSBL_CLAMPCTRL);
   for (int k = 0; k < n; k++) {
     SeaJoint* j = s->joints[k];
-    int a = s->actuator[k];
-    mjtNum ctrl = d->ctrl[a];
-    if (!(ctrl == ctrl) || ctrl - ctrl != 0) {
-      /* Non-finite: MuJoCo has warned (mjWARN_BADCTRL) and zeroes its own actuators' controls
-       * for the step; do the same rather than fail the step. */
-      ctrl = 0;
-    }
-    if (m->actuator_ctrllimited[a]) {
-      ctrl = mju_clip(ctrl, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+    const int a = s->actuator[k], u = s->ctrl[k];
+    mjtNum ctrl = bad_ctrl ? 0 : d->ctrl[u];
+    if (clamp && m->actuator_ctrllimited[u]) {
+      ctrl = mju_clip(ctrl, m->actuator_ctrlrange[2 * u], m->actuator_ctrlrange[2 * u + 1]);
     }
     SeaStatus st = SEA_OK;
     const mjtNum* from = committed + (size_t)k * len;
@@ -502,7 +525,7 @@ static void sea_compute(const mjModel* m, mjData* d, int instance, int capabilit
     memcpy(s->held + (size_t)k * len, pending + (size_t)k * len, sizeof(mjtNum) * len);
     s->held_ok[k] = 1;
     state[SEA_MJ_HEADER + k] = s->tau[k];
-    d->actuator_force[s->actuator[k]] = s->tau[k];
+    d->actuator_force[s->out[k]] = s->tau[k];
   }
   state[SEA_MJ_PENDING] = 1;
 }

@@ -405,3 +405,53 @@ def test_finite_difference_derivatives_leave_the_state_alone():
     assert np.all(np.isfinite(A)) and np.all(np.isfinite(B))
     assert np.any(A[m.nv :, : m.nv] != 0)  # d(qvel')/d(qpos): gravity and the SEA springs
     assert np.array_equal(run(m, a, ctrl[:50]), run(m, b, ctrl[:50]))
+
+
+def test_two_instances_keep_each_others_torques():
+    """With two instances, the second's nested pass (every SEA at zero) must not wipe the torque
+    the first has just written: every SEA's actuator_force is its instance's torque, and it
+    reaches qfrc_actuator."""
+    xml = chain_xml(actuators=False).replace("</mujoco>", """
+  <extension><plugin plugin="sea_joint.sea"><instance name="one"/><instance name="two"/></plugin></extension>
+  <actuator>
+    <plugin name="s" plugin="sea_joint.sea" instance="one" joint="shoulder"/>
+    <plugin name="e" plugin="sea_joint.sea" instance="two" joint="elbow"/>
+  </actuator>
+</mujoco>""")
+    m = mujoco.MjModel.from_xml_string(xml)
+    d = mujoco.MjData(m)
+    nonzero = 0
+    for u in controls(300, 2, seed=13):
+        d.ctrl[:] = u
+        mujoco.mj_step(m, d)
+        for a in range(2):
+            adr = m.plugin_stateadr[m.actuator_plugin[a]]
+            assert d.actuator_force[a] == d.plugin_state[adr + 2]
+        assert np.array_equal(d.qfrc_actuator, d.actuator_force)  # gear 1, one DOF each
+        nonzero += bool(np.all(d.actuator_force != 0))
+    assert nonzero > 200
+
+
+def test_other_actuators_count_as_other_forces_bit_for_bit():
+    """A MuJoCo motor on the elbow beside a plugin SEA on the shoulder: the same as SeaActuators
+    on the shoulder of the model with the same motor (the motor's force is one of the 'other
+    forces' of the coupled step, and ctrl is addressed by actuator_ctrladr)."""
+    motor = '<motor name="m_elbow" joint="elbow" gear="1"/>'
+    plug = chain_xml(actuators=False).replace("</mujoco>", f"""
+  <extension><plugin plugin="sea_joint.sea"><instance name="seas"><config key="seed" value="9"/></instance></plugin></extension>
+  <actuator>{motor}<plugin name="s" plugin="sea_joint.sea" instance="seas" joint="shoulder"/></actuator>
+</mujoco>""")
+    bare = chain_xml(actuators=False).replace("</mujoco>", f"<actuator>{motor}</actuator></mujoco>")
+    mp, mq = mujoco.MjModel.from_xml_string(plug), mujoco.MjModel.from_xml_string(bare)
+    dp, dq = mujoco.MjData(mp), mujoco.MjData(mq)
+    seas = sjm.SeaActuators(mq, ["shoulder"], sj.ActuatorParams.preset("williamson1995"), seed=9)
+    seas.reset(dq)
+    for u in controls(1500, 2, seed=14):
+        dp.ctrl[:] = [0.3 * u[1], u[0]]  # motor, SEA
+        dq.ctrl[:] = [0.3 * u[1]]
+        seas.set_command("shoulder", sj.Torque(float(u[0])))
+        mujoco.mj_step(mp, dp)
+        tau = seas.step(dq)
+        mujoco.mj_step(mq, dq)
+        assert dp.actuator_force[1] == tau[0]
+        assert np.array_equal(dp.qpos, dq.qpos) and np.array_equal(dp.qvel, dq.qvel)
