@@ -549,6 +549,16 @@ static int g_slot = -1;
 
 int sea_mj_register(int32_t* out_slot) {
   if (g_slot < 0) {
+    /* Another copy of this library (a debug and a release build, say) may have registered the
+     * name already: MuJoCo refuses a second plugin of one name that is not identical (its
+     * callbacks are other functions) with an error, raised here inside dlopen. Use the
+     * registered one. (Loading two copies is tested to work.) */
+    int slot = -1;
+    if (mjp_getPlugin(SEA_MJ_PLUGIN_NAME, &slot) != NULL) {
+      g_slot = slot;
+    }
+  }
+  if (g_slot < 0) {
     mjpPlugin plugin;
     mjp_defaultPlugin(&plugin);
     plugin.name = SEA_MJ_PLUGIN_NAME;

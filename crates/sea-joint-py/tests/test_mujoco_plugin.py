@@ -455,3 +455,14 @@ def test_other_actuators_count_as_other_forces_bit_for_bit():
         mujoco.mj_step(mq, dq)
         assert dp.actuator_force[1] == tau[0]
         assert np.array_equal(dp.qpos, dq.qpos) and np.array_equal(dp.qvel, dq.qvel)
+
+
+def test_a_second_copy_of_the_library_loads(tmp_path):
+    """Another copy of the library (another build) finds the plugin registered and uses it."""
+    copy = tmp_path / "libsea_joint_mujoco_copy.so"
+    copy.write_bytes(Path(sjm.plugin_path()).read_bytes())
+    mujoco.mj_loadPluginLibrary(str(copy))
+    m = mujoco.MjModel.from_xml_string(chain_xml())
+    d = mujoco.MjData(m)
+    mujoco.mj_step(m, d)
+    assert np.all(np.isfinite(d.actuator_force))
