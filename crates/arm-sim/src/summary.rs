@@ -38,6 +38,10 @@ pub enum Value {
     Flag(bool),
     /// Text.
     Text(String),
+    /// A number the physics step did not resolve (a contact peak from too few samples): the
+    /// terminal prints `unresolved`, the CSV and the JSON keep the number (the JSON beside its
+    /// flag, `peak_resolved`).
+    Unresolved(f64),
 }
 
 /// Reads a metric from a run: the run, and the surface or joint index for those scopes (0 for
@@ -216,7 +220,39 @@ impl MetricTable {
                 "N",
                 1,
                 Surface,
-                |r, i| surface(r, i).and_then(|s| num(s.metrics.peak_force_n)),
+                |r, i| {
+                    surface(r, i).map(|s| match s.metrics.peak_resolved {
+                        true => Value::Number(s.metrics.peak_force_n),
+                        false => Value::Unresolved(s.metrics.peak_force_n),
+                    })
+                },
+            ),
+            metric(
+                Some("peak_width_steps"),
+                None,
+                "peak width at half height",
+                "steps",
+                0,
+                Surface,
+                |r, i| surface(r, i).map(|s| Value::Count(s.metrics.peak_width_steps)),
+            ),
+            hidden(metric(
+                Some("peak_resolved"),
+                Some("peak_resolved"),
+                "peak resolved",
+                "",
+                0,
+                Surface,
+                |r, i| surface(r, i).map(|s| Value::Flag(s.metrics.peak_resolved)),
+            )),
+            metric(
+                Some("first_impact_steps"),
+                None,
+                "first impact",
+                "steps",
+                0,
+                Surface,
+                |r, i| surface(r, i).and_then(|s| s.metrics.first_impact_steps.map(Value::Count)),
             ),
             metric(
                 Some("impulse_ns"),
@@ -248,12 +284,53 @@ impl MetricTable {
             metric(
                 Some("oscillation_amplitude_n"),
                 None,
-                "oscillation after settling",
+                "residual oscillation",
                 "N",
                 3,
                 Surface,
                 |r, i| surface(r, i).and_then(|s| num(s.metrics.oscillation_amplitude_n)),
             ),
+            metric(
+                Some("residual_floor_n"),
+                None,
+                "floor for settled",
+                "N",
+                3,
+                Surface,
+                |r, i| surface(r, i).and_then(|s| num(s.metrics.residual_floor_n)),
+            ),
+            // The verdict: its key in the JSON and CSV, its words in the terminal (below).
+            hidden(metric(
+                Some("verdict"),
+                Some("verdict"),
+                "verdict",
+                "",
+                0,
+                Surface,
+                |r, i| surface(r, i).map(|s| Value::Text(s.metrics.verdict.key().to_string())),
+            )),
+            metric(
+                Some("oscillation_frequency_hz"),
+                None,
+                "its frequency",
+                "Hz",
+                0,
+                Surface,
+                |r, i| {
+                    surface(r, i).map(|s| {
+                        let m = &s.metrics;
+                        match m.oscillation_resolved {
+                            true => Value::Number(m.oscillation_frequency_hz),
+                            false => {
+                                Value::Text(format!("{:.0} unresolved", m.oscillation_frequency_hz))
+                            }
+                        }
+                    })
+                },
+            ),
+            metric(None, None, "verdict", "", 0, Surface, |r, i| {
+                surface(r, i).map(|s| Value::Text(s.metrics.verdict.label().to_string()))
+            }),
             metric(Some("stable"), None, "stable", "", 0, Surface, |r, i| {
                 surface(r, i).map(|s| Value::Flag(s.metrics.stable))
             }),
@@ -393,7 +470,7 @@ impl MetricTable {
                 Scope::Joint => {
                     let max = (0..run.joints.len())
                         .filter_map(|j| match (m.read)(run, j) {
-                            Some(Value::Number(x)) => Some(x),
+                            Some(Value::Number(x) | Value::Unresolved(x)) => Some(x),
                             Some(Value::Count(n)) => Some(n as f64),
                             _ => None,
                         })
@@ -512,7 +589,7 @@ pub fn csv_number(x: f64) -> String {
 fn csv_cell(v: Option<Value>) -> String {
     match v {
         None => String::new(),
-        Some(Value::Number(x)) => csv_number(x),
+        Some(Value::Number(x) | Value::Unresolved(x)) => csv_number(x),
         Some(Value::Count(n)) => n.to_string(),
         Some(Value::Flag(b)) => b.to_string(),
         Some(Value::Text(t)) => t,
@@ -529,12 +606,15 @@ fn terminal_cell(v: Option<Value>, m: &Metric) -> String {
         Some(Value::Flag(true)) => "yes".to_string(),
         Some(Value::Flag(false)) => "NO".to_string(),
         Some(Value::Text(t)) => t,
+        Some(Value::Unresolved(_)) => "unresolved".to_string(),
     }
 }
 
 fn json_value(v: Value) -> Json {
     match v {
-        Value::Number(x) => serde_json::Number::from_f64(x).map_or(Json::Null, Json::Number),
+        Value::Number(x) | Value::Unresolved(x) => {
+            serde_json::Number::from_f64(x).map_or(Json::Null, Json::Number)
+        }
         Value::Count(n) => Json::from(n),
         Value::Flag(b) => Json::Bool(b),
         Value::Text(t) => Json::String(t),

@@ -1,6 +1,10 @@
 //! `arm-sim run --json` carries every field the runner promises, for the SEA arm and for a
-//! baseline: `stable`; per contact `peak_force_n`, `impulse_ns`, `bounces`, `settling_time_s`,
-//! `oscillation_amplitude_n`; per joint `peak_spring_twist_rad`, `yield_ratio`,
+//! baseline: `stable`; per contact `peak_force_n` with `peak_resolved` and `peak_width_steps`,
+//! `impulse_ns`, `bounces`, the episodes (`episode_count`, `episodes` with each one's
+//! `duration_s` and `steps`, `first_impact_steps`, `first_impact_s`, `unresolved_episodes`),
+//! `settling_time_s`, `oscillation_amplitude_n`, `oscillation_frequency_hz`,
+//! `oscillation_resolved`, `residual_floor_n`, `late_contact_losses`, and the `verdict` (one of
+//! its eight names) with `stable` = the verdict is settled, left or never touched; per joint `peak_spring_twist_rad`, `yield_ratio`,
 //! `peak_gearbox_torque_nm`, `gearbox_rating_ratio`, the saturation times and the passivity
 //! observer's `energy_to_world_j`; and the coupling's health check `prediction_unconverged`,
 //! which must be 0 for the SEA arm.
@@ -67,13 +71,45 @@ fn run_json_has_every_key_for_the_sea_and_the_baseline() {
         assert_eq!(contacts.len(), 1, "{label}: one surface");
         for key in [
             "peak_force_n",
+            "peak_resolved",
+            "peak_width_steps",
             "impulse_ns",
             "bounces",
+            "episode_count",
+            "episodes",
+            "first_impact_steps",
+            "first_impact_s",
+            "unresolved_episodes",
             "settling_time_s",
             "oscillation_amplitude_n",
+            "oscillation_frequency_hz",
+            "oscillation_resolved",
+            "residual_floor_n",
+            "late_contact_losses",
+            "verdict",
+            "stable",
         ] {
             assert!(contacts[0].get(key).is_some(), "{label}: contact key {key}");
         }
+        let c = &contacts[0];
+        let verdict = c["verdict"].as_str().expect("verdict is a name");
+        let stable_verdicts = ["settled", "left", "never_touched"];
+        let other = ["settling", "limit_cycle", "chatter", "growing", "diverged"];
+        assert!(
+            stable_verdicts.contains(&verdict) || other.contains(&verdict),
+            "{label}: verdict {verdict}"
+        );
+        assert_eq!(
+            c["stable"].as_bool(),
+            Some(stable_verdicts.contains(&verdict)),
+            "{label}: stable follows the verdict"
+        );
+        let episodes = c["episodes"].as_array().expect("episodes");
+        assert!(!episodes.is_empty(), "{label}: the hand touched the plate");
+        for key in ["start_s", "duration_s", "steps", "peak_force_n", "resolved"] {
+            assert!(episodes[0].get(key).is_some(), "{label}: episode key {key}");
+        }
+        assert_eq!(c["first_impact_steps"], episodes[0]["steps"]);
         assert!(
             contacts[0]["peak_force_n"].as_f64().expect("number") > 0.0,
             "{label}: the hand reached the plate"

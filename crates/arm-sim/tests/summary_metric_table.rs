@@ -1,6 +1,8 @@
 //! The metric table is the one place a metric is declared: every key it names is where the run's
 //! JSON has it, and a metric added to the table at run time shows in the terminal table, the
-//! JSON and the sweep CSV with no other edit.
+//! JSON and the sweep CSV with no other edit. A peak the step does not resolve prints as
+//! `unresolved` in the terminal table while the CSV and the JSON keep its number and flag; the
+//! verdict shows in words in the terminal and by name in the CSV.
 //!
 //! Tolerance: none — the values are copied, not computed again.
 
@@ -99,4 +101,42 @@ fn a_new_metric_shows_everywhere_without_other_edits() {
         .fold(0.0f64, f64::max);
     assert_eq!(cells[c], format!("{largest}"));
     assert_eq!(cells.len(), columns.len());
+}
+
+#[test]
+fn an_unresolved_peak_prints_as_unresolved_and_keeps_its_number() {
+    let mut r = short_run();
+    let surface = r.contacts[0].name.clone();
+    let table = MetricTable::standard();
+    let columns: Vec<&str> = table.columns().collect();
+    let col = |name: &str| columns.iter().position(|c| *c == name).expect(name);
+    for resolved in [true, false] {
+        r.contacts[0].metrics.peak_resolved = resolved;
+        let peak = r.contacts[0].metrics.peak_force_n;
+        let terminal = table.render(&[&r]);
+        let line = terminal
+            .lines()
+            .find(|l| l.contains(&format!("{surface} (")) && l.contains("peak force (N)"))
+            .unwrap_or_else(|| panic!("no peak row in\n{terminal}"));
+        if resolved {
+            assert!(line.ends_with(&format!("{peak:.1}")), "{line}");
+        } else {
+            assert!(line.ends_with("unresolved"), "{line}");
+        }
+        let cells = table.csv_cells(&r);
+        assert_eq!(cells[col("peak_force_n")], format!("{peak}"));
+        assert_eq!(cells[col("peak_resolved")], resolved.to_string());
+        let json = table.json(&r).expect("json");
+        assert_eq!(json["contacts"][0]["peak_force_n"], peak);
+        assert_eq!(json["contacts"][0]["peak_resolved"], resolved);
+    }
+    let verdict = r.contacts[0].metrics.verdict;
+    assert_eq!(table.csv_cells(&r)[col("verdict")], verdict.key());
+    let terminal = table.render(&[&r]);
+    assert!(
+        terminal
+            .lines()
+            .any(|l| l.contains("verdict") && l.ends_with(verdict.label())),
+        "{terminal}"
+    );
 }

@@ -34,10 +34,27 @@ impl LimitsSpec {
             }
         }
         if self.require_stable && !run.stable {
-            breaches.push(match run.diverged_at_s {
-                Some(t) => format!("the run diverged at {t:.3} s"),
-                None => "a contact was not stable".to_string(),
-            });
+            if let Some(t) = run.diverged_at_s {
+                breaches.push(format!("the run diverged at {t:.3} s"));
+            } else {
+                for c in run.contacts.iter().filter(|c| !c.metrics.stable) {
+                    let m = &c.metrics;
+                    breaches.push(format!(
+                        "contact on `{}` is not stable: {} ({:.3} N at {:.0} Hz over the final \
+                     window; floor {:.3} N){}",
+                        c.name,
+                        m.verdict.label(),
+                        m.oscillation_amplitude_n,
+                        m.oscillation_frequency_hz,
+                        m.residual_floor_n,
+                        if m.oscillation_resolved {
+                            ""
+                        } else {
+                            "; the step does not resolve that oscillation: rerun at a shorter step"
+                        }
+                    ));
+                }
+            }
         }
         breaches
     }

@@ -52,7 +52,7 @@ impl Measurements {
             .map(|((surf, tr), impact)| {
                 let mut metrics = tr.metrics();
                 if diverged {
-                    metrics.stable = false;
+                    metrics.mark_diverged();
                 }
                 SurfaceResult {
                     name: surf.name.clone(),
