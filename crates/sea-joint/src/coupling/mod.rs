@@ -6,15 +6,18 @@ mod linalg;
 mod memory;
 mod other_forces;
 mod probe;
+mod stops;
 
 #[cfg(feature = "rapier")]
 pub(crate) use linalg::{cholesky, cholesky_solve};
 pub(crate) use memory::CouplingMemory;
 pub use other_forces::OtherForces;
+pub use stops::DofStop;
 
 use crate::{SeaJoint, StepError};
 use linalg::solve_dense;
 use probe::Probe;
+use stops::{constrain, StopScratch};
 
 /// Most Newton iterations of the velocity prediction. While the springs stay engaged and no
 /// friction event falls in the step the model is affine in the velocity with a slope that only
@@ -68,6 +71,8 @@ pub struct DofOutput {
     pub load_velocity_rad_s: f64,
     /// `dt·(W·τ)` on this DOF: the velocity change the SEAs' torques cause over the step, rad/s
     /// (0 when no inverse mass was given). [`OtherForces`] subtracts it from the observed change.
+    /// In a step where a stop acted ([`StepReport::constrained`]) it also holds the change the
+    /// stops were predicted to cause, so that what is learnt is the other forces without them.
     pub own_dv_rad_s: f64,
 }
 
@@ -84,6 +89,9 @@ pub struct StepReport {
     /// The smallest relative residual reached (its iterate is the one used), rad/s per
     /// `1 + |v̄|` rad/s.
     pub residual: f64,
+    /// How many of the host's stops ([`DofStop`]) acted in the prediction (0 when none was
+    /// given, or none pushed).
+    pub constrained: usize,
 }
 
 impl StepReport {
@@ -220,6 +228,7 @@ pub struct Coupler {
     work: Vec<Work>,
     system: Vec<f64>,
     rhs: Vec<f64>,
+    stops: StopScratch,
 }
 
 impl Coupler {
@@ -261,13 +270,39 @@ impl Coupler {
         inverse_mass: Option<&[f64]>,
         out: &mut [DofOutput],
     ) -> Result<StepReport, CouplingError> {
+        self.step_with_stops(spec, joints, dofs, inverse_mass, &[], out)
+    }
+
+    /// [`Coupler::step`] with the host's one-sided stops on the attached DOFs (`stops`, one per
+    /// DOF in the same order, or empty for none): a DOF past its limit whose limit the host
+    /// will enforce over the step. The prediction then takes the stops that push into account
+    /// (see the module docs, "Stops"); with every stop [`DofStop::Free`], or none pushing, the
+    /// step is bit for bit [`Coupler::step`]'s.
+    pub fn step_with_stops<J: JointSlots + ?Sized>(
+        &mut self,
+        spec: StepSpec,
+        joints: &mut J,
+        dofs: &[DofInput],
+        inverse_mass: Option<&[f64]>,
+        stops: &[DofStop],
+        out: &mut [DofOutput],
+    ) -> Result<StepReport, CouplingError> {
         let n = joints.count();
         check_shapes(spec, n, dofs, inverse_mass, out)?;
+        if !stops.is_empty() && stops.len() != n {
+            return Err(CouplingError::Shape {
+                what: "stops",
+                got: stops.len(),
+                expected: n,
+                joints: n,
+            });
+        }
         let Self {
             coupling,
             work,
             system,
             rhs,
+            stops: stop_scratch,
         } = self;
         work.clear();
         let h = spec.dt_s / spec.substeps as f64;
@@ -282,6 +317,7 @@ impl Coupler {
             joints,
             work,
             inverse_mass,
+            (stops, stop_scratch),
             system,
             rhs,
             out,
@@ -318,6 +354,7 @@ pub fn step_one(
         &mut joints[..],
         &mut work,
         Some(&w),
+        (&[], &mut StopScratch::default()),
         &mut [0.0],
         &mut [0.0],
         &mut out,
@@ -414,14 +451,30 @@ fn run<J: JointSlots + ?Sized>(
     joints: &mut J,
     work: &mut [Work],
     inverse_mass: Option<&[f64]>,
+    (stops, stop_scratch): (&[DofStop], &mut StopScratch),
     system: &mut [f64],
     rhs: &mut [f64],
     out: &mut [DofOutput],
 ) -> Result<StepReport, CouplingError> {
     let n = work.len();
     let mut report = StepReport::default();
+    let mut constrained = false;
     if let (Coupling::Implicit, Some(w)) = (coupling, inverse_mass) {
         report = predict(dt, joints, work, w, system, rhs);
+        // Only a DOF past its limit costs anything more: the free path is unchanged.
+        if stops.iter().any(|s| *s != DofStop::Free) {
+            (report, constrained) = constrain(
+                dt,
+                joints,
+                work,
+                w,
+                stops,
+                stop_scratch,
+                system,
+                rhs,
+                report,
+            );
+        }
     }
 
     // Step the joints along the predicted paths.
@@ -432,11 +485,21 @@ fn run<J: JointSlots + ?Sized>(
             .map_err(|source| CouplingError::Step { dof: i, source })?;
     }
     for (a, wk) in work.iter().enumerate() {
-        let own_dv = inverse_mass.map_or(0.0, |w| {
-            (0..n)
+        let own_dv = match (inverse_mass, constrained) {
+            (None, _) => 0.0,
+            (Some(w), false) => (0..n)
                 .map(|c| dt * w[a * n + c] * work[c].torque)
-                .sum::<f64>()
-        });
+                .sum::<f64>(),
+            // The stops' share (b_c − b) counts as the step's own: it is the SEAs' torques and
+            // the stops together that the prediction stood for.
+            (Some(_), true) => {
+                let wc = &stop_scratch.wc;
+                stop_scratch.bc[a] - wk.other_dv
+                    + (0..n)
+                        .map(|c| dt * wc[a * n + c] * work[c].torque)
+                        .sum::<f64>()
+            }
+        };
         out[a] = DofOutput {
             torque_nm: wk.torque,
             load_angle_rad: wk.shifted_angle,
@@ -546,5 +609,6 @@ fn predict<J: JointSlots + ?Sized>(
         converged,
         iterations,
         residual: best,
+        constrained: 0,
     }
 }

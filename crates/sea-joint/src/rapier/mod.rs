@@ -84,6 +84,12 @@ impl SeaDrive {
         self.counters.unconverged
     }
 
+    /// How many multibody steps predicted with a joint limit acting on an attached DOF (rapier's
+    /// limit constraint of a DOF past its limit, pushing it back: [`crate::coupling::DofStop`]).
+    pub fn prediction_stopped(&self) -> u64 {
+        self.counters.stopped
+    }
+
     /// The sub-step override, if any.
     pub fn substeps(&self) -> Option<usize> {
         self.substeps
@@ -216,6 +222,7 @@ impl SeaDrive {
         s.group.reserve(n);
         s.work.reserve(n);
         s.dofs.reserve(n);
+        s.stops.reserve(n);
         s.out.reserve(n);
         Ok(id)
     }

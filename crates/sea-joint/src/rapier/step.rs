@@ -4,9 +4,9 @@
 use super::links::{check_link_bodies, revolute_dof, unit_axis};
 use super::mass::MultibodyInverseMass;
 use super::{Attachment, Coupling, RapierAdapterError};
-use crate::coupling::{Coupler, CouplingError, DofInput, DofOutput, JointSlots, StepSpec};
+use crate::coupling::{Coupler, CouplingError, DofInput, DofOutput, DofStop, JointSlots, StepSpec};
 use crate::SeaJoint;
-use rapier3d::dynamics::{Multibody, RigidBodyHandle, RigidBodySet};
+use rapier3d::dynamics::{JointAxesMask, Multibody, MultibodyLink, RigidBodyHandle, RigidBodySet};
 use rapier3d::math::{Real, Vector};
 
 /// Per-attachment working values of one step.
@@ -26,6 +26,8 @@ pub(super) struct Scratch {
     pub(super) group: Vec<usize>,
     pub(super) work: Vec<Work>,
     pub(super) dofs: Vec<DofInput>,
+    /// The attached DOFs' joint limits that rapier will enforce this step.
+    pub(super) stops: Vec<DofStop>,
     pub(super) out: Vec<DofOutput>,
     inverse_mass: MultibodyInverseMass,
     /// The attached DOFs' reduced indices, and the columns of `L⁻¹` for them.
@@ -69,6 +71,7 @@ pub(super) struct StepSettings {
 pub(super) struct Counters {
     pub(super) fallbacks: u64,
     pub(super) unconverged: u64,
+    pub(super) stopped: u64,
 }
 
 /// One step of the attachments in `scratch.group`, all on the multibody `mb`.
@@ -104,6 +107,7 @@ pub(super) fn drive_multibody(
     // The attached DOFs: state, and the velocity change from other forces.
     scratch.work.clear();
     scratch.dofs.clear();
+    scratch.stops.clear();
     for &ai in &scratch.group {
         let att = &attachments[ai];
         let unknown = || RapierAdapterError::UnknownHandle {
@@ -140,6 +144,7 @@ pub(super) fn drive_multibody(
             velocity_rad_s: velocity,
             other_dv_rad_s: att.other_forces.estimate(velocity, dt),
         });
+        scratch.stops.push(limit_stop(link, axis_index));
         scratch.work.push(Work {
             attachment: ai,
             reduced,
@@ -182,11 +187,12 @@ pub(super) fn drive_multibody(
     };
     let report = scratch
         .coupler
-        .step(
+        .step_with_stops(
             spec,
             &mut slots,
             &scratch.dofs,
             mass_ok.then_some(&scratch.w[..]),
+            &scratch.stops,
             &mut scratch.out,
         )
         .map_err(|e| {
@@ -204,6 +210,9 @@ pub(super) fn drive_multibody(
         })?;
     if report.unconverged() {
         counters.unconverged += 1;
+    }
+    if report.constrained > 0 {
+        counters.stopped += 1;
     }
     for ((wk, dof), out) in scratch.work.iter().zip(&scratch.dofs).zip(&scratch.out) {
         let att = &mut attachments[wk.attachment];
@@ -230,4 +239,26 @@ pub(super) fn drive_multibody(
         attachments[wk.attachment].applied = Some((wk.child, wk.parent, torque));
     }
     Ok(())
+}
+
+/// The stop rapier's limit on the DOF `axis_index` of `link`'s joint puts in this step's solve:
+/// rapier 0.36 (`unit_joint_limit_constraint`) enables a limit only while the coordinate at the
+/// start of the step is strictly past it, in its own `f32`, and then only lets it push back.
+fn limit_stop(link: &MultibodyLink, axis_index: usize) -> DofStop {
+    let data = &link.joint().data;
+    if !data
+        .limit_axes
+        .contains(JointAxesMask::from_bits_truncate(1 << axis_index))
+    {
+        return DofStop::Free;
+    }
+    let q = link.joint().coords()[axis_index];
+    let limits = data.limits[axis_index];
+    if q >= limits.max {
+        DofStop::Upper
+    } else if q <= limits.min {
+        DofStop::Lower
+    } else {
+        DofStop::Free
+    }
 }
