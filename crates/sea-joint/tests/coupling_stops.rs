@@ -6,6 +6,9 @@
 //! a fixed load: the joint's stored energy (motor kinetic + spring) must stay constant and the
 //! link at rest.
 //!
+//! The same wall given as a constraint row (`Coupler::step_with_constraints`, `R = [−1]`, floor
+//! 0: how a contact would be given) must give the same result bit for bit.
+//!
 //! Tolerance. With the stop the joint is stepped with `v̄ = 0` on a load that does not move: the
 //! coupled run must be the joint stepped on its own against a fixed load, whose energy error (its
 //! own sub-stepping and round-off; measured 6.6e-13 relative over the 2000 steps with this stiff
@@ -49,7 +52,18 @@ fn fixed_load() -> f64 {
     worst
 }
 
-fn run(stops: bool) -> (f64, f64) {
+/// How the wall is given to the coupling.
+#[derive(Clone, Copy, PartialEq)]
+enum Wall {
+    /// Not at all (`Coupler::step`).
+    Unknown,
+    /// As a stop on the DOF.
+    Stop,
+    /// As a constraint row `R = [−1]` with floor 0 (`−q̇ ≥ 0`), as a contact would be given.
+    Row,
+}
+
+fn run(wall: Wall) -> (f64, f64) {
     let mut joints = [pressed_joint()];
     let e0 = joints[0].stored_energy_j();
     let (mut q, mut qd) = (0.0f64, 0.0f64);
@@ -66,19 +80,31 @@ fn run(stops: bool) -> (f64, f64) {
             velocity_rad_s: qd,
             other_dv_rad_s: DT * PRESS_NM / INERTIA,
         };
-        let stop = if q >= 0.0 {
+        let on_wall = q >= 0.0;
+        let stop = [if on_wall {
             DofStop::Upper
         } else {
             DofStop::Free
+        }];
+        let (row, floor): (&[f64], &[f64]) = if on_wall {
+            (&[-1.0], &[0.0])
+        } else {
+            (&[], &[])
         };
-        let stop_list = [stop];
+        let (stops, rows, floors): (&[DofStop], &[f64], &[f64]) = match wall {
+            Wall::Unknown => (&[], &[], &[]),
+            Wall::Stop => (&stop, &[], &[]),
+            Wall::Row => (&[], row, floor),
+        };
         coupler
-            .step_with_stops(
+            .step_with_constraints(
                 spec,
                 &mut joints[..],
                 &[dof],
                 Some(&[1.0 / INERTIA]),
-                if stops { &stop_list } else { &[] },
+                stops,
+                rows,
+                floors,
                 &mut out,
             )
             .expect("step");
@@ -98,8 +124,9 @@ fn run(stops: bool) -> (f64, f64) {
 #[test]
 fn a_link_pressed_on_a_stop_keeps_the_joints_energy() {
     let reference = fixed_load();
-    let (with, speed) = run(true);
-    let (without, _) = run(false);
+    let (with, speed) = run(Wall::Stop);
+    let (as_row, _) = run(Wall::Row);
+    let (without, _) = run(Wall::Unknown);
     println!(
         "relative energy error: fixed load {reference:.3e}, with the stop {with:.3e}, \
          without {without:.3e}"
@@ -109,6 +136,11 @@ fn a_link_pressed_on_a_stop_keeps_the_joints_energy() {
         "with the stop the energy moved by {with:.3e} (fixed load: {reference:.3e})"
     );
     assert!(speed == 0.0, "the link moved at {speed} rad/s");
+    // A stop is the row −q̇ ≥ 0: the same arithmetic.
+    assert_eq!(
+        with, as_row,
+        "the wall as a row differs from the wall as a stop"
+    );
     assert!(
         without > 1e-2,
         "without the stop the error is only {without:.3e}"

@@ -287,6 +287,26 @@ impl Coupler {
         stops: &[DofStop],
         out: &mut [DofOutput],
     ) -> Result<StepReport, CouplingError> {
+        self.step_with_constraints(spec, joints, dofs, inverse_mass, stops, &[], &[], out)
+    }
+
+    /// [`Coupler::step_with_stops`] with further one-sided constraints on the attached DOFs:
+    /// `rows` holds `m` rows of `n` entries (row-major, `n` the number of DOFs), each a row `R`
+    /// of the constraint jacobian that the host keeps at `R·q̇ ≥ floors[r]` (rad/s) at the end of
+    /// the step and can only push on (a rigid contact's normal, oriented apart, when every DOF of
+    /// the body is attached; its floor `−gap/dt`). The prediction treats them as it treats stops.
+    #[allow(clippy::too_many_arguments)]
+    pub fn step_with_constraints<J: JointSlots + ?Sized>(
+        &mut self,
+        spec: StepSpec,
+        joints: &mut J,
+        dofs: &[DofInput],
+        inverse_mass: Option<&[f64]>,
+        stops: &[DofStop],
+        rows: &[f64],
+        floors: &[f64],
+        out: &mut [DofOutput],
+    ) -> Result<StepReport, CouplingError> {
         let n = joints.count();
         check_shapes(spec, n, dofs, inverse_mass, out)?;
         if !stops.is_empty() && stops.len() != n {
@@ -295,6 +315,36 @@ impl Coupler {
                 got: stops.len(),
                 expected: n,
                 joints: n,
+            });
+        }
+        if n == 0 && !rows.is_empty() || n > 0 && rows.len() % n != 0 {
+            return Err(CouplingError::Shape {
+                what: "rows",
+                got: rows.len(),
+                expected: n * (rows.len() / n.max(1)),
+                joints: n,
+            });
+        }
+        if floors.len() * n != rows.len() {
+            return Err(CouplingError::Shape {
+                what: "floors",
+                got: floors.len(),
+                expected: rows.len() / n.max(1),
+                joints: n,
+            });
+        }
+        if let Some(k) = floors.iter().position(|x| !x.is_finite()) {
+            return Err(CouplingError::BadOtherDv {
+                dof: k,
+                value: floors[k],
+            });
+        }
+        if let Some(k) = rows.iter().position(|x| !x.is_finite()) {
+            return Err(CouplingError::BadInverseMass {
+                row: k / n.max(1),
+                col: k % n.max(1),
+                value: rows[k],
+                extra: " (a constraint row)",
             });
         }
         let Self {
@@ -317,7 +367,7 @@ impl Coupler {
             joints,
             work,
             inverse_mass,
-            (stops, stop_scratch),
+            (stops, (rows, floors), stop_scratch),
             system,
             rhs,
             out,
@@ -354,7 +404,7 @@ pub fn step_one(
         &mut joints[..],
         &mut work,
         Some(&w),
-        (&[], &mut StopScratch::default()),
+        (&[], (&[], &[]), &mut StopScratch::default()),
         &mut [0.0],
         &mut [0.0],
         &mut out,
@@ -451,7 +501,7 @@ fn run<J: JointSlots + ?Sized>(
     joints: &mut J,
     work: &mut [Work],
     inverse_mass: Option<&[f64]>,
-    (stops, stop_scratch): (&[DofStop], &mut StopScratch),
+    (stops, (rows, floors), stop_scratch): (&[DofStop], (&[f64], &[f64]), &mut StopScratch),
     system: &mut [f64],
     rhs: &mut [f64],
     out: &mut [DofOutput],
@@ -462,13 +512,13 @@ fn run<J: JointSlots + ?Sized>(
     if let (Coupling::Implicit, Some(w)) = (coupling, inverse_mass) {
         report = predict(dt, joints, work, w, system, rhs);
         // Only a DOF past its limit costs anything more: the free path is unchanged.
-        if stops.iter().any(|s| *s != DofStop::Free) {
+        if !rows.is_empty() || stops.iter().any(|s| *s != DofStop::Free) {
             (report, constrained) = constrain(
                 dt,
                 joints,
                 work,
                 w,
-                stops,
+                (stops, rows, floors),
                 stop_scratch,
                 system,
                 rhs,
