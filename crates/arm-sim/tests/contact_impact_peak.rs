@@ -43,6 +43,7 @@ fn peak_force_is_v_sqrt_k_mu() {
         exponent: 1.0,
         friction: 0.0,
         restitution: 1.0,
+        elastic: None,
     };
     world
         .contacts

@@ -123,6 +123,7 @@ fn rig(
         exponent: 1.0,
         friction: 0.0,
         restitution: 1.0,
+        elastic: None,
     };
     world
         .contacts

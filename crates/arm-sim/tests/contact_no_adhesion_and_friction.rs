@@ -33,6 +33,7 @@ fn pad_material(alpha_s_per_m: f64, friction: f64) -> Material {
         exponent: 1.0,
         friction,
         restitution: 0.5,
+        elastic: None,
     }
 }
 

@@ -22,7 +22,7 @@ fn resting_box_force(dt_s: f64) -> ([f64; 3], [f64; 3], f64) {
     let mut floor = ColliderBuilder::cuboid(1.0, 0.05, 1.0)
         .translation(Vector::new(0.0, -0.05, 0.0))
         .build();
-    Material::aluminium().apply_to_collider(&mut floor);
+    Material::aluminium_rigid().apply_to_collider(&mut floor);
     let floor = world
         .colliders
         .insert_with_parent(floor, floor_body, &mut world.bodies);
@@ -33,7 +33,7 @@ fn resting_box_force(dt_s: f64) -> ([f64; 3], [f64; 3], f64) {
     let mut block = ColliderBuilder::cuboid(half, half, half)
         .mass(MASS_KG as f32)
         .build();
-    Material::aluminium().apply_to_collider(&mut block);
+    Material::aluminium_rigid().apply_to_collider(&mut block);
     let block = world
         .colliders
         .insert_with_parent(block, box_body, &mut world.bodies);

@@ -41,6 +41,7 @@ fn box_on_pad_settles_at_mg_over_k() {
         exponent: 1.0,
         friction: 0.8,
         restitution: 0.0,
+        elastic: None,
     };
     world
         .contacts

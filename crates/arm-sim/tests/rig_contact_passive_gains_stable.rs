@@ -71,7 +71,7 @@ fn check(material: Material) {
 
 #[test]
 fn passive_gain_sets_stay_stable_on_aluminium() {
-    check(Material::aluminium());
+    check(Material::aluminium_rigid());
 }
 
 #[test]

@@ -8,11 +8,12 @@
 use super::error::ContactError;
 use super::forces::{pair_forces, Wrench};
 use super::held::{HeldSolver, HeldStep};
+use super::hertz::effective_modulus_pa;
 use super::hooks::{CompliantHooks, COMPLIANT_ACTIVE_HOOKS};
 use super::hunt_crossley::ContactLaw;
 use super::material::{Material, MaterialKind};
 use super::motion::Motion;
-use super::pairs::{admissible, body_of, BroadPhase, ContactPoint, PairCache};
+use super::pairs::{admissible, body_of, BroadPhase, ContactPoint, EdgeRadii, PairCache};
 use super::surfaces::SurfaceEntry;
 use rapier3d::dynamics::{IntegrationParameters, MultibodyJointSet, RigidBodyHandle, RigidBodySet};
 use rapier3d::geometry::{ColliderHandle, ColliderSet};
@@ -73,6 +74,9 @@ pub struct ContactSample {
 /// the last call.
 pub struct CompliantContacts {
     surfaces: Vec<SurfaceEntry>,
+    /// Colliders that are not surfaces but whose material a Hertzian pair needs (the arm's
+    /// links): [`CompliantContacts::set_partner_material`].
+    partners: Vec<SurfaceEntry>,
     friction_regularisation_m_s: f64,
     participation_gap_m: f64,
     pairs: Vec<PairCache>,
@@ -120,6 +124,7 @@ impl CompliantContacts {
     pub fn new() -> Self {
         Self {
             surfaces: Vec::new(),
+            partners: Vec::new(),
             friction_regularisation_m_s: FRICTION_REGULARISATION_M_S,
             participation_gap_m: PARTICIPATION_GAP_M,
             pairs: Vec::new(),
@@ -196,6 +201,33 @@ impl CompliantContacts {
             }
         }
         Ok(())
+    }
+
+    /// Sets the material of a collider that is not a surface (an arm link, say), for the
+    /// Hertzian surfaces it touches: their pair's effective modulus, damping and friction come
+    /// from both materials. A collider with no material set meets a Hertzian surface as a rigid
+    /// body (infinite modulus, the surface's own damping, friction and edge radius). The material
+    /// is validated (fields named `<material name>.<field>`); it does not make the collider a
+    /// surface, and the pairs of lumped (non-Hertzian) surfaces ignore it.
+    pub fn set_partner_material(
+        &mut self,
+        collider: ColliderHandle,
+        material: Material,
+    ) -> Result<(), ContactError> {
+        material.validate(&material.name)?;
+        match self.partners.iter_mut().find(|s| s.collider == collider) {
+            Some(entry) => entry.material = material,
+            None => self.partners.push(SurfaceEntry { collider, material }),
+        }
+        Ok(())
+    }
+
+    /// The material set for a non-surface collider ([`CompliantContacts::set_partner_material`]).
+    pub fn partner_material(&self, collider: ColliderHandle) -> Option<&Material> {
+        self.partners
+            .iter()
+            .find(|s| s.collider == collider)
+            .map(|s| &s.material)
     }
 
     /// Unregisters a surface, returning its material. Its collider keeps its hook flags, which
@@ -370,6 +402,15 @@ impl CompliantContacts {
                         self.pairs.len() - 1
                     }
                 };
+                let other_material = match other_surface {
+                    Some(oi) => Some((&self.surfaces[oi].material, true)),
+                    None => self
+                        .partners
+                        .iter()
+                        .find(|p| p.collider == oh)
+                        .map(|p| (&p.material, false)),
+                };
+                let (law, edges) = pair_law(&surface.material, other_material);
                 let cache = &mut self.pairs[pair_index];
                 if cache
                     .points(
@@ -377,6 +418,7 @@ impl CompliantContacts {
                         (co_o, &other.pose),
                         (body_s, body_o),
                         band,
+                        edges,
                         &self.motion,
                         &mut self.points,
                     )
@@ -389,10 +431,6 @@ impl CompliantContacts {
                     cache.history = None;
                     continue;
                 }
-                let law = match other_surface {
-                    Some(oi) => ContactLaw::series(&surface.material, &self.surfaces[oi].material),
-                    None => ContactLaw::single(&surface.material),
-                };
                 // A held force acts over the whole coming step: evaluate the law at the
                 // penetration and rate of the middle of the step (`super::held`).
                 let held = [body_s, body_o]
@@ -463,6 +501,56 @@ impl CompliantContacts {
     }
 }
 
+/// The law of a pair from the surface's material and the other collider's (`true` when that one
+/// is a registered surface too, `None` when unknown), with the two sides' edge radii when the law
+/// is Hertzian:
+/// - a Hertzian surface against a Hertzian or a rigid material, or an unknown one (rigid):
+///   Hertz's law of the pair (`E*` from both, a rigid side contributing nothing to the
+///   compliance), the mean of the two damping and friction values (the surface's own against an
+///   unknown side), the unknown or rigid side's edges taken as the surface's;
+/// - a Hertzian surface against a lumped compliant material: the lumped one's law alone (the
+///   metal takes a negligible share of the penetration next to rubber or tissue);
+/// - a lumped surface against another lumped surface: the two in series;
+/// - a lumped surface against anything else: its own law.
+fn pair_law(
+    surface: &Material,
+    other: Option<(&Material, bool)>,
+) -> (ContactLaw, Option<EdgeRadii>) {
+    let lumped = |m: &Material| m.kind == MaterialKind::Compliant && m.elastic.is_none();
+    let Some(elastic) = surface.elastic else {
+        return match other {
+            Some((o, true)) if lumped(o) => (ContactLaw::series(surface, o), None),
+            _ => (ContactLaw::single(surface), None),
+        };
+    };
+    match other {
+        Some((o, _)) if lumped(o) => (ContactLaw::single(o), None),
+        Some((o, _)) => {
+            let other_elastic = o.elastic;
+            let e_star = effective_modulus_pa(&elastic, other_elastic.as_ref());
+            let damping = if other_elastic.is_some() {
+                0.5 * (surface.damping + o.damping)
+            } else {
+                surface.damping
+            };
+            let friction = 0.5 * (surface.friction + o.friction);
+            let edge_o = other_elastic.map_or(elastic.edge_radius_m, |e| e.edge_radius_m);
+            (
+                ContactLaw::hertz(e_star, damping, friction),
+                Some((elastic.edge_radius_m, edge_o)),
+            )
+        }
+        None => (
+            ContactLaw::hertz(
+                effective_modulus_pa(&elastic, None),
+                surface.damping,
+                surface.friction,
+            ),
+            Some((elastic.edge_radius_m, elastic.edge_radius_m)),
+        ),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -482,9 +570,9 @@ mod tests {
         let pad = colliders.insert(ColliderBuilder::cuboid(0.1, 0.1, 0.1));
         let mut contacts = CompliantContacts::new();
         assert_eq!(
-            contacts.add_surface(pad, Material::aluminium()),
+            contacts.add_surface(pad, Material::aluminium_rigid()),
             Err(ContactError::RigidSurface {
-                name: "aluminium".to_string()
+                name: "aluminium_rigid".to_string()
             })
         );
         let mut bad = Material::rubber();

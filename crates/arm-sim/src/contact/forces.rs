@@ -92,7 +92,10 @@ pub(super) fn pair_forces(
         .iter()
         .map(|p| participation(p.depth_m, band_m))
         .sum();
-    let elastic = |p: &ContactPoint| law.elastic_force_n(p.depth_m) / n_eff;
+    // A lumped law shares its stiffness over the points; a per-point (Hertzian) one gives each
+    // point its own, scaled by its `√R`.
+    let share = if law.per_point() { 1.0 } else { 1.0 / n_eff };
+    let elastic = |p: &ContactPoint| law.elastic_force_n(p.depth_m) * p.stiffness_factor * share;
     // Penetration rate, positive pressing in: the other body moving into the surface.
     let rate = |p: &ContactPoint| -p.relative_velocity.dot(p.normal);
     let normal_of =

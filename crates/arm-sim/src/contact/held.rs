@@ -30,6 +30,7 @@ pub(super) struct HeldSolver {
     coupling: Vec<f64>,
     depths: Vec<f64>,
     rates: Vec<f64>,
+    shares: Vec<f64>,
     shifts: Vec<f64>,
 }
 
@@ -184,11 +185,20 @@ impl HeldSolver {
                 .sum();
             self.depths.clear();
             self.depths.extend(points.iter().map(|p| p.depth_m));
+            // A lumped law's points share its stiffness; a Hertzian one's have their own.
+            let share = if law.per_point() {
+                1.0
+            } else {
+                1.0 / n_eff.max(1.0)
+            };
+            self.shares.clear();
+            self.shares
+                .extend(points.iter().map(|p| p.stiffness_factor * share));
             coupled = midpoint_shifts(
                 law,
                 &self.depths,
                 &self.rates,
-                n_eff.max(1.0),
+                &self.shares,
                 dt,
                 &self.coupling,
                 &mut self.shifts,

@@ -45,6 +45,9 @@ pub struct ContactLaw {
     first: Layer,
     second: Option<Layer>,
     friction: f64,
+    /// Whether each contact point is a contact of its own (Hertz: the stiffness scales with
+    /// the point's `√R`) rather than a share of one lumped stiffness.
+    per_point: bool,
 }
 
 impl ContactLaw {
@@ -54,7 +57,31 @@ impl ContactLaw {
             first: Layer::of(surface),
             second: None,
             friction: surface.friction,
+            per_point: false,
         }
+    }
+
+    /// A Hertzian pair: `F = (4/3)·E*·√R·δ^(3/2)·(1 + (3/2)·α·δ̇)` at each contact point, with
+    /// `E*` the pair's effective modulus (Pa), `α` its damping (s/m) and `μ` its friction; the
+    /// law's stiffness is `(4/3)·E*` and each point scales it by its own `√R`
+    /// ([`ContactLaw::per_point`]).
+    pub fn hertz(effective_modulus_pa: f64, alpha_s_per_m: f64, friction: f64) -> Self {
+        Self {
+            first: Layer {
+                stiffness: 4.0 / 3.0 * effective_modulus_pa,
+                exponent: 1.5,
+                alpha_s_per_m,
+            },
+            second: None,
+            friction,
+            per_point: true,
+        }
+    }
+
+    /// Whether each contact point is a contact of its own, its force the law's times the point's
+    /// stiffness factor (`√R` for Hertz), or a share `1/N_eff` of one lumped contact.
+    pub fn per_point(&self) -> bool {
+        self.per_point
     }
 
     /// Two compliant surfaces pressed together: the two layers in series (the same force through
@@ -65,6 +92,7 @@ impl ContactLaw {
             first: Layer::of(a),
             second: Some(Layer::of(b)),
             friction: 0.5 * (a.friction + b.friction),
+            per_point: false,
         }
     }
 
@@ -146,15 +174,65 @@ pub fn hunt_crossley_n(elastic_n: f64, alpha_s_per_m: f64, rate_m_s: f64) -> f64
     (elastic_n * (1.0 + 1.5 * alpha_s_per_m * rate_m_s)).max(0.0)
 }
 
-/// The Hunt–Crossley damping (s/m) that gives restitution `restitution` at impact speed
-/// `impact_speed_m_s`, from Hunt and Crossley's first-order result `e ≈ 1 − α·v` (good for `e`
-/// near 1; it overstates the damping needed for low restitution). `None` unless the restitution
-/// lies within 0 to 1 and the speed is finite and positive.
+/// The restitution of a Hunt–Crossley impact with damping `alpha_s_per_m` (s/m) at impact speed
+/// `impact_speed_m_s` (m/s), dimensionless, for any exponent `n`.
+///
+/// Exact, not the first-order estimate: along the impact, `m·v·dv/dδ = −k·δⁿ·(1 + a·v/v₀)`
+/// with `a = (3/2)·α·v₀`, and in the variable `s = δⁿ⁺¹/(n + 1)` this no longer involves `n`.
+/// Integrating from the approach speed to the rebound speed `e·v₀`, back at `s = 0`, gives
+/// `a·(1 + e) = ln((1 + a)/(1 − a·e))` (derivation in `docs/contact.md`); its root `e` in
+/// `(0, min(1, 1/a))` is found by bisection (the left side less the right falls with `e`). The
+/// force never clamps before separation in a single impact: the rebound speed stays below
+/// `v₀/a`, where the damping would cancel the spring. 1 for a negative or non-finite input.
+pub fn restitution_for_alpha(alpha_s_per_m: f64, impact_speed_m_s: f64) -> f64 {
+    let a = 1.5 * alpha_s_per_m * impact_speed_m_s;
+    if !(a.is_finite() && a > 0.0) {
+        return 1.0;
+    }
+    let excess = |e: f64| a * (1.0 + e) - (1.0 + a).ln() + (1.0 - a * e).ln();
+    let (mut lo, mut hi) = (0.0, (1.0 / a).min(1.0));
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if excess(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// The Hunt–Crossley damping `α` (s/m) that gives restitution `restitution` at impact speed
+/// `impact_speed_m_s`, for any exponent: the exact inverse of [`restitution_for_alpha`], the root
+/// `a = (3/2)·α·v` in `(0, 1/e)` of `a·(1 + e) = ln((1 + a)/(1 − a·e))`, by bisection.
+///
+/// Hunt and Crossley's first-order result `α = (1 − e)/v` (for `e` near 1) is within 5 % of this
+/// for `e ≥ 0.95` but understates the damping needed for lower restitution: it gives `e = 0.66`
+/// where 0.5 was asked (this gives `α·v = 0.955` there; `docs/contact.md` tabulates both).
+/// `None` unless the restitution lies within 0 (excluded: no finite damping stops the rebound)
+/// to 1 and the speed is finite and positive.
 pub fn alpha_for_restitution(restitution: f64, impact_speed_m_s: f64) -> Option<f64> {
-    let valid = (0.0..=1.0).contains(&restitution)
-        && impact_speed_m_s.is_finite()
-        && impact_speed_m_s > 0.0;
-    valid.then(|| (1.0 - restitution) / impact_speed_m_s)
+    let e = restitution;
+    let valid = e > 0.0 && e <= 1.0 && impact_speed_m_s.is_finite() && impact_speed_m_s > 0.0;
+    if !valid {
+        return None;
+    }
+    if e == 1.0 {
+        return Some(0.0);
+    }
+    // a·(1 + e) − ln(1 + a) + ln(1 − a·e): positive just above a = 0 (it starts as
+    // a²·(1 − e²)/2), −∞ at a = 1/e, one root between.
+    let excess = |a: f64| a * (1.0 + e) - (1.0 + a).ln() + (1.0 - a * e).ln();
+    let (mut lo, mut hi) = (0.0, 1.0 / e);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if mid > 0.0 && excess(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(0.5 * (lo + hi) / (1.5 * impact_speed_m_s))
 }
 
 /// Regularised Coulomb friction's fraction of `μ·F_n` at slip speed `slip_m_s` (m/s):
@@ -226,9 +304,33 @@ mod tests {
 
     #[test]
     fn alpha_from_restitution() {
-        let alpha = alpha_for_restitution(0.8, 2.0).expect("valid");
-        assert!((alpha - 0.1).abs() < 1e-12, "{alpha}");
+        // Near e = 1, Hunt and Crossley's α = (1 − e)/v: 1 − e = 0.01 at 2 m/s gives 0.005 s/m
+        // to the first order; the next term is about (1 − e) of it, 1 % here (the series of
+        // a·(1 + e) = ln((1 + a)/(1 − a·e)) gives a = 3·(1 − e²)/(2·(1 + e³)) + O(a²)).
+        let alpha = alpha_for_restitution(0.99, 2.0).expect("valid");
+        assert!((alpha - 0.005).abs() < 0.02 * 0.005, "{alpha}");
+        let a2 = 3.0 * (1.0 - 0.99f64.powi(2)) / (2.0 * (1.0 + 0.99f64.powi(3)));
+        assert!((1.5 * alpha * 2.0 - a2).abs() < a2 * a2, "{alpha} vs {a2}");
+        // e = 0.5 at 1 m/s: a = 1.4328 solves 1.5·a = ln((1 + a)/(1 − a/2)).
+        let alpha = alpha_for_restitution(0.5, 1.0).expect("valid");
+        assert!((1.5 * alpha - 1.432_8).abs() < 1e-4, "{alpha}");
+        for e in [0.05, 0.2, 0.5, 0.8, 0.999] {
+            let alpha = alpha_for_restitution(e, 1.5).expect("valid");
+            let back = restitution_for_alpha(alpha, 1.5);
+            // Round-off: near e = 1 the bracketed function is of order a², a few hundredths.
+            assert!((back - e).abs() < 1e-7, "e {e}: {back}");
+        }
+        assert_eq!(alpha_for_restitution(1.0, 1.0), Some(0.0));
         assert_eq!(alpha_for_restitution(1.2, 1.0), None);
+        assert_eq!(alpha_for_restitution(0.0, 1.0), None);
         assert_eq!(alpha_for_restitution(0.8, 0.0), None);
+    }
+
+    #[test]
+    fn undamped_impact_restitutes_fully_and_damping_lowers_it_with_speed() {
+        assert_eq!(restitution_for_alpha(0.0, 1.0), 1.0);
+        let slow = restitution_for_alpha(0.2, 0.5);
+        let fast = restitution_for_alpha(0.2, 2.0);
+        assert!(fast < slow && slow < 1.0, "{slow} {fast}");
     }
 }

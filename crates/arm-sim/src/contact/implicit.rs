@@ -33,15 +33,16 @@ const LINE_SEARCH_HALVINGS: usize = 8;
 
 /// One point's held force at rate lowering `s`, N (see the module docs). `depth_m` is the
 /// point's depth in the shifted coordinate, `rate_m_s` its present penetration rate (positive
-/// pressing in), `n_eff` the pair's effective point count.
-fn point_force(law: &ContactLaw, depth_m: f64, rate_m_s: f64, n_eff: f64, dt: f64, s: f64) -> f64 {
+/// pressing in), `share` its factor on the law's elastic force (`1/N_eff` of a lumped law, the
+/// point's `√R` for a Hertzian one).
+fn point_force(law: &ContactLaw, depth_m: f64, rate_m_s: f64, share: f64, dt: f64, s: f64) -> f64 {
     let rate = rate_m_s - s;
     let depth = depth_m + 0.5 * dt * rate;
     if depth <= 0.0 {
         return 0.0;
     }
     hunt_crossley_n(
-        law.elastic_force_n(depth) / n_eff,
+        law.elastic_force_n(depth) * share,
         law.alpha_s_per_m(depth),
         rate,
     )
@@ -52,7 +53,7 @@ struct Pair<'a> {
     law: &'a ContactLaw,
     depth_m: &'a [f64],
     rate_m_s: &'a [f64],
-    n_eff: f64,
+    shares: &'a [f64],
     dt: f64,
     /// Row-major `n × n` coupling, 1/kg.
     w: &'a [f64],
@@ -64,7 +65,7 @@ impl Pair<'_> {
             self.law,
             self.depth_m[j],
             self.rate_m_s[j],
-            self.n_eff,
+            self.shares[j],
             self.dt,
             s,
         )
@@ -89,14 +90,15 @@ impl Pair<'_> {
 
 /// Solves for the points' mid-step rate lowerings `s` (m/s, written to `out`) of a held pair:
 /// `depth_m` and `rate_m_s` per point as in [`point_force`], `w` the row-major `n × n` coupling
-/// (1/kg), `n_eff` the pair's effective point count, `dt` the step (s). Returns `false`, with
+/// (1/kg), `shares` the points' factors on the law's elastic force (as in [`point_force`]), `dt`
+/// the step (s). Returns `false`, with
 /// `out` zeroed (the explicit midpoint), when there are more than [`MAX_POINTS`] points or the
 /// iteration fails to produce finite values.
 pub(crate) fn midpoint_shifts(
     law: &ContactLaw,
     depth_m: &[f64],
     rate_m_s: &[f64],
-    n_eff: f64,
+    shares: &[f64],
     dt: f64,
     w: &[f64],
     out: &mut [f64],
@@ -107,8 +109,9 @@ pub(crate) fn midpoint_shifts(
         || n > MAX_POINTS
         || depth_m.len() != n
         || rate_m_s.len() != n
+        || shares.len() != n
         || w.len() != n * n
-        || !(n_eff > 0.0 && dt > 0.0)
+        || !(shares.iter().all(|&x| x > 0.0) && dt > 0.0)
     {
         return false;
     }
@@ -116,7 +119,7 @@ pub(crate) fn midpoint_shifts(
         law,
         depth_m,
         rate_m_s,
-        n_eff,
+        shares,
         dt,
         w,
     };
@@ -188,6 +191,7 @@ mod tests {
             exponent: 1.0,
             friction: 0.0,
             restitution: 1.0,
+            elastic: None,
         };
         ContactLaw::single(&m)
     }
@@ -202,7 +206,7 @@ mod tests {
             &law,
             &[depth],
             &[rate],
-            1.0,
+            &[1.0],
             dt,
             &[1.0 / m],
             &mut s
@@ -216,16 +220,18 @@ mod tests {
     #[test]
     fn coupled_points_satisfy_their_equations_and_too_many_points_are_refused() {
         let law = linear(1e5);
-        let (dt, n_eff) = (1e-3, 2.0);
+        let (dt, shares) = (1e-3, [0.5, 0.5]);
         let depth = [1e-4, 3e-4];
         let rate = [0.2, -0.1];
         // Two points on one body: strongly coupled.
         let w = [12.0, 9.0, 9.0, 11.0];
         let mut s = [0.0; 2];
-        assert!(midpoint_shifts(&law, &depth, &rate, n_eff, dt, &w, &mut s));
+        assert!(midpoint_shifts(
+            &law, &depth, &rate, &shares, dt, &w, &mut s
+        ));
         for i in 0..2 {
             let wf: f64 = (0..2)
-                .map(|j| w[i * 2 + j] * point_force(&law, depth[j], rate[j], n_eff, dt, s[j]))
+                .map(|j| w[i * 2 + j] * point_force(&law, depth[j], rate[j], shares[j], dt, s[j]))
                 .sum();
             assert!((s[i] - 0.5 * dt * wf).abs() < 1e-12, "point {i}");
         }
@@ -235,7 +241,7 @@ mod tests {
             &law,
             &vec![1e-4; n],
             &vec![0.0; n],
-            1.0,
+            &vec![1.0; n],
             dt,
             &vec![0.0; n * n],
             &mut many

@@ -1,6 +1,7 @@
-//! Contact between the arm and what it strikes: rigid surfaces (aluminium) through rapier's own
-//! contact solver, compliant ones (a rubber pad, later human body regions: anything with a
-//! stiffness and a damping) through forces the project computes.
+//! Contact between the arm and what it strikes: hard surfaces (metals, polymers) by Hertz's
+//! elastic contact and soft ones (a rubber pad, human body regions: a lumped stiffness and a
+//! damping) through forces the project computes, and `aluminium_rigid` through rapier's own
+//! contact solver.
 //!
 //! Rapier's contact softness is a single global setting, so a soft surface cannot be expressed
 //! through it. For each collider registered as a compliant surface:
@@ -18,9 +19,12 @@
 //! Units: SI throughout, `f64` on the project side; rapier's `f32` is converted explicitly at the
 //! boundary.
 //!
-//! - [`material`](mod@material): [`Material`] and the named materials (aluminium, rubber), their
+//! - [`material`](mod@material): [`Material`] and the named materials (aluminium, steel, nylon,
+//!   ABS, aluminium_rigid, rubber), their
 //!   sources and their registry ([`MATERIAL_NAMES`]).
-//! - [`hunt_crossley`]: the force laws on their own.
+//! - [`hunt_crossley`]: the force laws on their own, and the damping for a restitution.
+//! - [`hertz`]: Hertz's elastic contact: a pair's effective modulus and radius, its stiffness,
+//!   the shapes' local radii, the closed forms of an impact.
 //! - [`hooks`]: the rapier hook.
 //! - [`compliant`]: the registry and the per-step force pass ([`CompliantContacts`]), which
 //!   orchestrates:
@@ -37,6 +41,7 @@ pub mod compliant;
 pub mod error;
 mod forces;
 mod held;
+pub mod hertz;
 pub mod hooks;
 pub mod hunt_crossley;
 mod implicit;
@@ -53,6 +58,6 @@ pub use compliant::{
 };
 pub use error::ContactError;
 pub use hooks::{CompliantHooks, COMPLIANT_ACTIVE_HOOKS};
-pub use material::{material, Material, MaterialKind, MATERIAL_NAMES};
+pub use material::{material, Elastic, Material, MaterialKind, MATERIAL_NAMES};
 pub use rigid_force::{rigid_contact_force, RigidContactForce};
 pub use world::ContactWorld;

@@ -22,6 +22,7 @@ use rapier3d::parry::bounding_volume::{Aabb, BoundingVolume};
 use rapier3d::parry::query::{
     ContactManifold, ContactManifoldsWorkspace, DefaultQueryDispatcher, PersistentQueryDispatcher,
 };
+use rapier3d::parry::shape::Shape;
 use rapier3d::parry::utils::PoseOpt;
 use sea_joint::coupling::OtherForces;
 
@@ -35,6 +36,45 @@ pub(super) struct ContactPoint {
     pub(super) depth_m: f64,
     /// Velocity of the other collider's material point relative to the surface's, m/s.
     pub(super) relative_velocity: DVec3,
+    /// The point's factor on its law's stiffness: `√R` (m^½) of its Hertzian contact, `R` the
+    /// effective radius of the two shapes there; 1 for a lumped law.
+    pub(super) stiffness_factor: f64,
+}
+
+/// The edge radii (m) of a Hertzian pair's two sides, surface first: what their corners and
+/// edges are taken to be rounded to (see [`super::hertz::local_radius_m`]).
+pub(super) type EdgeRadii = (f64, f64);
+
+/// The subshape a manifold's points are expressed in: the shape itself, or the part of a
+/// compound.
+fn subshape(shape: &dyn Shape, index: u32) -> &dyn Shape {
+    match shape.as_compound() {
+        Some(c) => c
+            .shapes()
+            .get(index as usize)
+            .map_or(shape, |(_, part)| part.as_ref()),
+        None => shape,
+    }
+}
+
+/// `√R` of a Hertzian point from the two shapes' local radii at their points (in their own
+/// frames). A point flat on both sides, which Hertz's theory does not cover (a box's clipped
+/// face-to-face contact has a corner or an edge at every point, so it only arises at the
+/// classification's margin), takes the larger edge radius.
+fn hertz_factor(
+    (shape_s, p_s): (&dyn Shape, DVec3),
+    (shape_o, p_o): (&dyn Shape, DVec3),
+    (edge_s, edge_o): EdgeRadii,
+) -> f64 {
+    let r = super::hertz::effective_radius_m(
+        super::hertz::local_radius_m(shape_s, p_s, edge_s),
+        super::hertz::local_radius_m(shape_o, p_o, edge_o),
+    );
+    if r.is_finite() {
+        r.sqrt()
+    } else {
+        edge_s.max(edge_o).sqrt()
+    }
 }
 
 /// A body and its handle, as the pair's two sides are passed around (`None`: no parent body).
@@ -175,7 +215,8 @@ impl PairCache {
 
     /// Replaces `points` with the pair's manifold points up to `band_m` apart (they carry no
     /// force while apart but count towards the per-point stiffness), with their velocities
-    /// from `motion`. `Err(())` when parry cannot compute manifolds for the two shapes.
+    /// from `motion`; `edges` for a Hertzian pair, whose points then carry their `√R`.
+    /// `Err(())` when parry cannot compute manifolds for the two shapes.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn points(
         &mut self,
@@ -183,6 +224,7 @@ impl PairCache {
         (shape_o, pose_o): (&Collider, &Pose),
         (body_s, body_o): (BodyRef, BodyRef),
         band_m: f64,
+        edges: Option<EdgeRadii>,
         motion: &Motion,
         points: &mut Vec<ContactPoint>,
     ) -> Result<(), ()> {
@@ -207,6 +249,10 @@ impl PairCache {
             if normal == DVec3::ZERO {
                 continue;
             }
+            let (sub_s, sub_o) = (
+                subshape(shape_s.shape(), m.subshape1),
+                subshape(shape_o.shape(), m.subshape2),
+            );
             for c in m.points.iter().filter(|c| f64::from(c.dist) < band_m) {
                 let p1 = (world1 * c.local_p1).as_dvec3();
                 let p2 = (world2 * c.local_p2).as_dvec3();
@@ -219,6 +265,13 @@ impl PairCache {
                     depth_m: -f64::from(c.dist),
                     relative_velocity: motion.velocity_at(body_o, point)
                         - motion.velocity_at(body_s, point),
+                    stiffness_factor: edges.map_or(1.0, |edges| {
+                        hertz_factor(
+                            (sub_s, c.local_p1.as_dvec3()),
+                            (sub_o, c.local_p2.as_dvec3()),
+                            edges,
+                        )
+                    }),
                 });
             }
         }

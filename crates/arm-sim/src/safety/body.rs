@@ -189,6 +189,7 @@ impl BodyRegion {
             exponent: 1.0,
             friction: BODY_FRICTION,
             restitution: 1.0,
+            elastic: None,
         }
     }
 

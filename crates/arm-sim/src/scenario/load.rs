@@ -245,6 +245,16 @@ pub fn validate(s: &Scenario, path: &Path) -> Result<(), ScenarioError> {
     for (name, v) in &s.arm.initial_pose_rad {
         finite(&format!("arm.initial_pose_rad.{name}"), *v)?;
     }
+    if crate::contact::material(&s.arm.link_material).is_none() {
+        return Err(bad(
+            "arm.link_material".into(),
+            format!("{:?}", s.arm.link_material),
+            &format!(
+                "unknown material (known: {})",
+                crate::contact::MATERIAL_NAMES.join(", ")
+            ),
+        ));
+    }
     let speeds = |field: &str, v: &[f64; 3]| {
         for (k, x) in v.iter().enumerate() {
             if !(x.is_finite() && x.abs() <= MAX_SPEED_M_S) {

@@ -84,10 +84,20 @@ pub struct ArmSpec {
     /// model at the measured pose), and the springs start pre-twisted to hold the initial pose.
     #[serde(default = "default_true")]
     pub gravity_compensation: bool,
+    /// What the arm's links are made of, by name: one of [`crate::contact::MATERIAL_NAMES`]
+    /// (default `aluminium`). A Hertzian surface's pairs with the links take their effective
+    /// modulus, damping and friction from both materials; lumped (rubber, `body:`) surfaces
+    /// ignore it, and rapier's rigid contacts do not read it.
+    #[serde(default = "default_link_material")]
+    pub link_material: String,
 }
 
 fn default_true() -> bool {
     true
+}
+
+fn default_link_material() -> String {
+    "aluminium".to_string()
 }
 
 /// A surface or a free body.
@@ -197,6 +207,7 @@ impl CustomMaterial {
             exponent: 1.0,
             friction: self.friction,
             restitution: 0.5,
+            elastic: None,
         }
     }
 }

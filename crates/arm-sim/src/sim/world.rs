@@ -304,6 +304,29 @@ impl ArmWorld {
 
         let mut contacts = CompliantContacts::new();
         contacts.use_forces_for(handles.links.iter().map(|(_, h)| *h));
+        // The links' material, for the Hertzian surfaces they meet. Checked when the scenario
+        // was loaded; refused again here, never guessed.
+        let link_material = crate::contact::material(&s.arm.link_material).ok_or_else(|| {
+            SimError::from(crate::scenario::ScenarioError::Invalid {
+                path: scenario.path.clone(),
+                field: "arm.link_material".to_string(),
+                value: s.arm.link_material.clone(),
+                reason: format!(
+                    "unknown material (known: {})",
+                    crate::contact::MATERIAL_NAMES.join(", ")
+                ),
+            })
+        })?;
+        for (_, link) in &handles.links {
+            for &collider in bodies.get(*link).map_or(&[][..], |rb| rb.colliders()) {
+                contacts
+                    .set_partner_material(collider, link_material.clone())
+                    .map_err(|e| SimError::Contact {
+                        surface: "arm.link_material".to_string(),
+                        source: e,
+                    })?;
+            }
+        }
         let mut surfaces = Vec::with_capacity(s.surfaces.len());
         for (i, spec) in s.surfaces.iter().enumerate() {
             let p = pose(spec.position_m, spec.rpy_rad);

@@ -259,7 +259,7 @@ fn decimate(v: &[f64], every: usize) -> Vec<f64> {
 /// `contact`.
 pub fn contact(ctx: &RigContext) -> Result<ExperimentOutput, RigError> {
     let thesis = ThesisCh6::embedded().contact;
-    let materials = [Material::aluminium(), Material::rubber()];
+    let materials = [Material::aluminium_rigid(), Material::rubber()];
     let (amp, hz, z) = MOVING;
     let w = TAU * hz;
     let theta = amp / z;
