@@ -10,11 +10,18 @@
 //! pipeline takes away each step) — which the drive must do to put its torques on the links. So
 //! the test takes every link mutably once before the drive runs (the same marks the drive would
 //! set) and counts what the drive itself allocates; rapier's count is printed, not asserted: it
-//! is rapier's, outside this workspace. The runner's step is held to no more than the world's
-//! parts add up to. The count is global (all threads), so this binary holds one test.
+//! is rapier's, outside this workspace. The plate is Hertzian aluminium, built as a rounded box:
+//! in the steps where a link comes within the contacts' participation band of it, parry computes
+//! the pair's manifold, and for a rounded box or a cylinder it does so by GJK and EPA, whose
+//! polytope it allocates afresh each call (measured: 1 to 9 blocks a step, in 12 of 1500 steps
+//! here); the force pass is held to none in every other step, and its count in those is printed.
+//! The runner's step is held to no more than the world's parts add up to, in the steps before
+//! either world touches the plate. The count is global (all threads), so this binary holds one
+//! test.
 
 use arm_sim::scenario::load_scenario;
 use arm_sim::sim::{ArmWorld, Measurements, Observer, Runner, SeriesRecorder, SimError, Variant};
+use rapier3d::parry::bounding_volume::BoundingVolume;
 use stats_alloc::{Region, StatsAlloc, INSTRUMENTED_SYSTEM};
 use std::alloc::System;
 
@@ -62,6 +69,11 @@ fn the_per_step_path_allocates_nothing() {
     let mut measurements = Measurements::new(runner.world(), runner.dt_s(), steps);
     let mut series = SeriesRecorder::new(runner.world(), steps);
     let (mut in_advance, mut in_observers) = (0, 0);
+    // Steps in which neither world below touches the plate (the strike touches it at about
+    // 0.85 s, the arm left to fall at about 1.58 s), where the runner's step and the world's
+    // parts run the same code with no manifold of parry's: from 0.3 s to 0.8 s.
+    const EARLY: std::ops::Range<u64> = 300..800;
+    let (mut early_advance, mut early_parts) = (0, 0);
     for k in 0..steps {
         let r = &mut runner;
         let (frame, n) = allocations(move || r.advance().expect("step").expect("not done"));
@@ -73,6 +85,9 @@ fn the_per_step_path_allocates_nothing() {
             in_advance += n;
             in_observers += m;
         }
+        if EARLY.contains(&k) {
+            early_advance += n;
+        }
     }
     assert_eq!(in_observers, 0, "the observers allocated");
 
@@ -83,8 +98,20 @@ fn the_per_step_path_allocates_nothing() {
     let mut world =
         ArmWorld::build(&scenario, Variant::Sea, scenario.scenario.world.dt_s).expect("world");
     let links: Vec<_> = world.links.iter().map(|(_, h)| *h).collect();
+    let plate = world.surfaces[0].collider;
     let (mut in_contacts, mut in_drive, mut in_rapier) = (0, 0, 0);
+    let (mut touching_steps, mut in_contacts_touching) = (0, 0);
     for k in 0..steps {
+        // Whether a link is within the contacts' participation band of the (Hertzian, rounded)
+        // plate: parry then computes the pair's manifold, and for a rounded box or a cylinder it
+        // does so by GJK and EPA, whose polytope parry allocates afresh each call.
+        let band = world.physics.contacts.participation_gap_m() as f32;
+        let plate_box = world.physics.colliders[plate].compute_aabb().loosened(band);
+        let touching = world.physics.colliders.iter().any(|(h, c)| {
+            h != plate
+                && c.parent().is_some_and(|b| links.contains(&b))
+                && c.compute_aabb().intersects(&plate_box)
+        });
         let drive = &mut world.drive;
         let region = Region::new(GLOBAL);
         let (mut contacts, mut driven) = (0, 0);
@@ -102,7 +129,14 @@ fn the_per_step_path_allocates_nothing() {
             })
             .expect("step");
         let total = count(&region);
-        if k >= warm_up {
+        if EARLY.contains(&k) {
+            early_parts += total;
+        }
+        if k >= warm_up && touching {
+            touching_steps += 1;
+            in_contacts_touching += contacts;
+        }
+        if k >= warm_up && !touching {
             in_contacts += contacts;
             in_drive += driven;
             in_rapier += total - contacts - driven;
@@ -112,7 +146,8 @@ fn the_per_step_path_allocates_nothing() {
     println!(
         "allocations in {counted} steps after the warm-up: runner step {in_advance}, of which \
          (in the world stepped apart) contacts {in_contacts}, SEA drive {in_drive}, rapier \
-         {in_rapier}; observers {in_observers}"
+         {in_rapier}; observers {in_observers}; contacts in the {touching_steps} steps with a \
+         link at the plate (parry's manifolds) {in_contacts_touching}"
     );
     assert_eq!(
         in_contacts, 0,
@@ -120,10 +155,11 @@ fn the_per_step_path_allocates_nothing() {
     );
     assert_eq!(in_drive, 0, "the SEA drive allocated");
     // What the runner adds to the world's step (timeline, gravity compensation, surface
-    // forces) allocates nothing either: its step costs no more than the world's parts.
+    // forces) allocates nothing either: its step costs no more than the world's parts, compared
+    // where neither world is in contact (in contact the two worlds' parry manifolds differ).
     assert!(
-        in_advance <= in_rapier + in_contacts + in_drive,
-        "the runner's step allocated {in_advance} times, the world's parts {}",
-        in_rapier + in_contacts + in_drive
+        early_advance <= early_parts,
+        "the runner's step allocated {early_advance} times in steps {EARLY:?}, the world's parts \
+         {early_parts}"
     );
 }

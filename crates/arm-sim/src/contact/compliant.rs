@@ -343,7 +343,9 @@ impl CompliantContacts {
     /// Two registered surfaces touching are one pair (reported with the earlier-registered one
     /// as `surface`), their laws in series.
     ///
-    /// Nothing is allocated once every pair has been met once.
+    /// Nothing is allocated by this pass once every pair has been met once; parry's manifolds
+    /// of a pair it solves by GJK and EPA (a cylinder, a rounded box) allocate EPA's polytope in
+    /// each step the shapes are within the participation band (`step_allocations`).
     pub fn apply_forces(
         &mut self,
         params: &IntegrationParameters,
@@ -660,6 +662,41 @@ mod tests {
         // The caller's own force is untouched.
         assert_eq!(bodies[pad_body].user_force(), own);
         assert_eq!(bodies[ball_body].user_force(), Vector::ZERO);
+    }
+
+    #[test]
+    fn pair_laws_follow_both_materials() {
+        let (al, steel, rubber) = (Material::aluminium(), Material::steel(), Material::rubber());
+        let (ea, es) = (al.elastic.expect("hertz"), steel.elastic.expect("hertz"));
+        // Hertz against Hertz: E* of both, mean damping and friction, both edge radii.
+        let (law, edges) = pair_law(&al, Some((&steel, false)));
+        assert!(law.per_point());
+        assert_eq!(edges, Some((ea.edge_radius_m, es.edge_radius_m)));
+        let e_star = 1.0 / ((1.0 - 0.33f64.powi(2)) / 68.9e9 + (1.0 - 0.29f64.powi(2)) / 200e9);
+        // (4/3)·E*·δ^1.5 at δ = 1e-5 (the point's √R multiplies it later).
+        let expected = 4.0 / 3.0 * e_star * 1e-5f64.powf(1.5);
+        assert!((law.elastic_force_n(1e-5) - expected).abs() < 1e-9 * expected);
+        assert!((law.alpha_s_per_m(1e-5) - 0.5 * (al.damping + steel.damping)).abs() < 1e-12);
+        assert!((law.friction() - 0.6).abs() < 1e-12);
+        // Against a rigid or unknown partner: E* of the surface alone, its own damping.
+        for other in [Some((&Material::aluminium_rigid(), false)), None] {
+            let (law, edges) = pair_law(&al, other);
+            let e_alone = 68.9e9 / (1.0 - 0.33f64.powi(2));
+            let expected = 4.0 / 3.0 * e_alone * 1e-5f64.powf(1.5);
+            assert!((law.elastic_force_n(1e-5) - expected).abs() < 1e-9 * expected);
+            assert_eq!(law.alpha_s_per_m(1e-5), al.damping);
+            assert_eq!(edges, Some((ea.edge_radius_m, ea.edge_radius_m)));
+        }
+        // Hertz against rubber, either way round: the rubber's lumped law alone.
+        for (a, b) in [(&al, &rubber), (&rubber, &al)] {
+            let (law, edges) = pair_law(a, Some((b, true)));
+            assert!(!law.per_point());
+            assert_eq!(edges, None);
+            assert_eq!(law, ContactLaw::single(&rubber));
+        }
+        // Rubber against rubber: in series, as before.
+        let (law, _) = pair_law(&rubber, Some((&rubber, true)));
+        assert_eq!(law, ContactLaw::series(&rubber, &rubber));
     }
 
     #[test]

@@ -53,7 +53,9 @@ pub fn stiffness(effective_modulus_pa: f64, effective_radius_m: f64) -> f64 {
 /// - a cylinder: `edge_radius_m` on the rim (within `edge_radius_m` of the side and of a cap),
 ///   the cylinder's radius on the side (a line contact taken as a sphere's; see `docs/contact.md`),
 ///   flat on a cap;
-/// - parry's rounded shapes: their border radius;
+/// - a rounded cuboid: flat on its faces, its border radius on the rounds of its edges and
+///   corners (where the point lies beyond the inner box in two or three directions);
+/// - parry's other rounded shapes: their border radius;
 /// - anything else: flat.
 pub fn local_radius_m(shape: &dyn Shape, local_point: DVec3, edge_radius_m: f64) -> f64 {
     let tol = edge_radius_m;
@@ -81,7 +83,17 @@ pub fn local_radius_m(shape: &dyn Shape, local_point: DVec3, edge_radius_m: f64)
                 _ => f64::INFINITY,
             }
         }
-        TypedShape::RoundCuboid(r) => f64::from(r.border_radius),
+        TypedShape::RoundCuboid(r) => {
+            // Flat where the point lies beyond the inner box in one direction only (a face), on
+            // the round where it lies beyond it in two or three (an edge or a corner).
+            let h = r.inner_shape.half_extents.as_dvec3();
+            let beyond = (0..3).filter(|&i| local_point[i].abs() > h[i]).count();
+            if beyond >= 2 {
+                f64::from(r.border_radius)
+            } else {
+                f64::INFINITY
+            }
+        }
         TypedShape::RoundCylinder(r) => f64::from(r.border_radius),
         TypedShape::RoundCone(r) => f64::from(r.border_radius),
         TypedShape::RoundConvexPolyhedron(r) => f64::from(r.border_radius),
@@ -124,7 +136,7 @@ impl HertzImpact {
 mod tests {
     use super::*;
     use rapier3d::glamx::Vec3;
-    use rapier3d::parry::shape::{Ball, Cuboid, Cylinder};
+    use rapier3d::parry::shape::{Ball, Cuboid, Cylinder, RoundShape};
 
     fn steel() -> Elastic {
         Elastic {
@@ -175,6 +187,16 @@ mod tests {
         assert_eq!(local_radius_m(&cyl, rim, 1e-3), 1e-3);
         let cap = DVec3::new(0.0, 0.1, 0.0);
         assert_eq!(local_radius_m(&cyl, cap, 1e-3), f64::INFINITY);
+        // A rounded cuboid: inner half extents 0.05, border 2 mm.
+        let round = RoundShape {
+            inner_shape: Cuboid::new(Vec3::splat(0.05)),
+            border_radius: 2e-3,
+        };
+        let on_face = DVec3::new(0.01, 0.052, -0.03);
+        assert_eq!(local_radius_m(&round, on_face, 1e-3), f64::INFINITY);
+        let s = 2e-3 / 2f64.sqrt();
+        let on_edge = DVec3::new(0.05 + s, 0.05 + s, 0.0);
+        assert_eq!(local_radius_m(&round, on_edge, 1e-3), f64::from(2e-3f32));
     }
 
     #[test]

@@ -367,9 +367,24 @@ impl ArmWorld {
             };
             let body = bodies.insert(rb);
             let mut builder = match spec.shape {
-                ShapeSpec::Box { half_extents_m: h } => {
-                    ColliderBuilder::cuboid(h[0] as f32, h[1] as f32, h[2] as f32)
-                }
+                // A Hertzian box is built with its edges and corners rounded to the material's
+                // edge radius (within its outer extents), the geometry the contact model assumes:
+                // a sharp box's contact normal flips between faces at an edge, and the depth
+                // along the new normal can jump by a tenth of a millimetre in one step.
+                ShapeSpec::Box { half_extents_m: h } => match material.elastic {
+                    Some(e) => {
+                        let r = e
+                            .edge_radius_m
+                            .min(0.5 * h.iter().copied().fold(f64::INFINITY, f64::min));
+                        ColliderBuilder::round_cuboid(
+                            (h[0] - r) as f32,
+                            (h[1] - r) as f32,
+                            (h[2] - r) as f32,
+                            r as f32,
+                        )
+                    }
+                    None => ColliderBuilder::cuboid(h[0] as f32, h[1] as f32, h[2] as f32),
+                },
                 ShapeSpec::Sphere { radius_m } => ColliderBuilder::ball(radius_m as f32),
                 ShapeSpec::Cylinder {
                     radius_m,
