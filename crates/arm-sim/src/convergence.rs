@@ -8,8 +8,9 @@
 //! force — and a setting *holds* when every one lies within [`TOLERANCE`] (3 %) of the
 //! reference. A rigid surface's peak force is left out: rapier resolves a rigid impact within one
 //! step, so its peak is the impact's impulse over `dt` and grows without bound as `dt` shrinks
-//! (54 N at 1 ms, 626 N at 0.1 ms, 1279 N at 50 µs on the aluminium strike); its impulse
-//! converges.
+//! (54 N at 1 ms, 626 N at 0.1 ms, 1279 N at 50 µs on the aluminium strike when aluminium was
+//! rigid, now `aluminium_rigid`); its impulse converges. Hertzian surfaces (aluminium, steel:
+//! `docs/contact.md`) are compliant, and their peak force is compared.
 //!
 //! Relative deviations of small numbers mean nothing (a wrist that carries 0.01 N·m while the
 //! shoulder carries 3), so each deviation is taken relative to the larger of the reference

@@ -113,7 +113,8 @@ pub struct SurfaceSpec {
     /// Orientation as roll, pitch, yaw, rad.
     #[serde(default)]
     pub rpy_rad: [f64; 3],
-    /// Material: a named one (`"aluminium"`, `"rubber"`: [`crate::contact::MATERIAL_NAMES`]),
+    /// Material: a named one ([`crate::contact::MATERIAL_NAMES`]: the Hertzian `"aluminium"`,
+    /// `"steel"`, `"nylon"`, `"abs"`, the rigid `"aluminium_rigid"`, the lumped `"rubber"`),
     /// `"body:<region>"` (an ISO/TS 15066 body region, see [`crate::safety::body`]), or a table
     /// with its own numbers.
     pub material: MaterialSpec,
@@ -149,9 +150,10 @@ pub enum ShapeSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum MaterialSpec {
-    /// A named material ([`crate::contact::MATERIAL_NAMES`]: `aluminium`, rigid; `rubber`,
-    /// compliant), or `body:<region>`, the effective spring of an ISO/TS 15066 body region
-    /// (compliant, linear).
+    /// A named material ([`crate::contact::MATERIAL_NAMES`]: `aluminium`, `steel`, `nylon`,
+    /// `abs`, Hertzian; `aluminium_rigid`, rapier's rigid contact; `rubber`, a lumped compliant
+    /// pad), or `body:<region>`, the effective spring of an ISO/TS 15066 body region (compliant,
+    /// linear).
     Named(String),
     /// A compliant material given by its numbers.
     Custom(CustomMaterial),
