@@ -484,4 +484,23 @@ mod tests {
         assert_eq!(m.kind, MaterialKind::Compliant);
         assert_eq!(m.validate(""), Ok(()));
     }
+
+    #[test]
+    fn hertzian_material_round_trips_through_toml() {
+        let text = toml::to_string(&Material::steel()).expect("serialise");
+        assert!(text.contains("[elastic]"), "{text}");
+        let back: Material = toml::from_str(&text).expect("valid TOML");
+        assert_eq!(back, Material::steel());
+        // An unknown field in the elastic table is refused.
+        let bad = text.replace("poisson_ratio", "poisson");
+        assert!(toml::from_str::<Material>(&bad).is_err());
+        // A rigid material written without the table reads as before.
+        let rigid: Material = toml::from_str(
+            "name = \"r\"\nkind = \"rigid\"\nstiffness_n_per_m = 0\ndamping = 0\nexponent = 1\n\
+             friction = 0.5\nrestitution = 0.3\n",
+        )
+        .expect("valid TOML");
+        assert_eq!(rigid.elastic, None);
+        assert_eq!(rigid.validate(""), Ok(()));
+    }
 }
