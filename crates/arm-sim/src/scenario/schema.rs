@@ -84,10 +84,20 @@ pub struct ArmSpec {
     /// model at the measured pose), and the springs start pre-twisted to hold the initial pose.
     #[serde(default = "default_true")]
     pub gravity_compensation: bool,
+    /// What the arm's links are made of, by name: one of [`crate::contact::MATERIAL_NAMES`]
+    /// (default `aluminium`). A Hertzian surface's pairs with the links take their effective
+    /// modulus, damping and friction from both materials; lumped (rubber, `body:`) surfaces
+    /// ignore it, and rapier's rigid contacts do not read it.
+    #[serde(default = "default_link_material")]
+    pub link_material: String,
 }
 
 fn default_true() -> bool {
     true
+}
+
+fn default_link_material() -> String {
+    "aluminium".to_string()
 }
 
 /// A surface or a free body.
@@ -103,7 +113,8 @@ pub struct SurfaceSpec {
     /// Orientation as roll, pitch, yaw, rad.
     #[serde(default)]
     pub rpy_rad: [f64; 3],
-    /// Material: a named one (`"aluminium"`, `"rubber"`: [`crate::contact::MATERIAL_NAMES`]),
+    /// Material: a named one ([`crate::contact::MATERIAL_NAMES`]: the Hertzian `"aluminium"`,
+    /// `"steel"`, `"nylon"`, `"abs"`, the rigid `"aluminium_rigid"`, the lumped `"rubber"`),
     /// `"body:<region>"` (an ISO/TS 15066 body region, see [`crate::safety::body`]), or a table
     /// with its own numbers.
     pub material: MaterialSpec,
@@ -139,9 +150,10 @@ pub enum ShapeSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum MaterialSpec {
-    /// A named material ([`crate::contact::MATERIAL_NAMES`]: `aluminium`, rigid; `rubber`,
-    /// compliant), or `body:<region>`, the effective spring of an ISO/TS 15066 body region
-    /// (compliant, linear).
+    /// A named material ([`crate::contact::MATERIAL_NAMES`]: `aluminium`, `steel`, `nylon`,
+    /// `abs`, Hertzian; `aluminium_rigid`, rapier's rigid contact; `rubber`, a lumped compliant
+    /// pad), or `body:<region>`, the effective spring of an ISO/TS 15066 body region (compliant,
+    /// linear).
     Named(String),
     /// A compliant material given by its numbers.
     Custom(CustomMaterial),
@@ -197,6 +209,7 @@ impl CustomMaterial {
             exponent: 1.0,
             friction: self.friction,
             restitution: 0.5,
+            elastic: None,
         }
     }
 }

@@ -304,6 +304,29 @@ impl ArmWorld {
 
         let mut contacts = CompliantContacts::new();
         contacts.use_forces_for(handles.links.iter().map(|(_, h)| *h));
+        // The links' material, for the Hertzian surfaces they meet. Checked when the scenario
+        // was loaded; refused again here, never guessed.
+        let link_material = crate::contact::material(&s.arm.link_material).ok_or_else(|| {
+            SimError::from(crate::scenario::ScenarioError::Invalid {
+                path: scenario.path.clone(),
+                field: "arm.link_material".to_string(),
+                value: s.arm.link_material.clone(),
+                reason: format!(
+                    "unknown material (known: {})",
+                    crate::contact::MATERIAL_NAMES.join(", ")
+                ),
+            })
+        })?;
+        for (_, link) in &handles.links {
+            for &collider in bodies.get(*link).map_or(&[][..], |rb| rb.colliders()) {
+                contacts
+                    .set_partner_material(collider, link_material.clone())
+                    .map_err(|e| SimError::Contact {
+                        surface: "arm.link_material".to_string(),
+                        source: e,
+                    })?;
+            }
+        }
         let mut surfaces = Vec::with_capacity(s.surfaces.len());
         for (i, spec) in s.surfaces.iter().enumerate() {
             let p = pose(spec.position_m, spec.rpy_rad);
@@ -344,9 +367,24 @@ impl ArmWorld {
             };
             let body = bodies.insert(rb);
             let mut builder = match spec.shape {
-                ShapeSpec::Box { half_extents_m: h } => {
-                    ColliderBuilder::cuboid(h[0] as f32, h[1] as f32, h[2] as f32)
-                }
+                // A Hertzian box is built with its edges and corners rounded to the material's
+                // edge radius (within its outer extents), the geometry the contact model assumes:
+                // a sharp box's contact normal flips between faces at an edge, and the depth
+                // along the new normal can jump by a tenth of a millimetre in one step.
+                ShapeSpec::Box { half_extents_m: h } => match material.elastic {
+                    Some(e) => {
+                        let r = e
+                            .edge_radius_m
+                            .min(0.5 * h.iter().copied().fold(f64::INFINITY, f64::min));
+                        ColliderBuilder::round_cuboid(
+                            (h[0] - r) as f32,
+                            (h[1] - r) as f32,
+                            (h[2] - r) as f32,
+                            r as f32,
+                        )
+                    }
+                    None => ColliderBuilder::cuboid(h[0] as f32, h[1] as f32, h[2] as f32),
+                },
                 ShapeSpec::Sphere { radius_m } => ColliderBuilder::ball(radius_m as f32),
                 ShapeSpec::Cylinder {
                     radius_m,
