@@ -98,8 +98,8 @@ fn surface_sizes_positions_and_masses_beyond_their_ranges() {
     );
     run_bad(
         (
-            "material = \"aluminium\"",
-            "material = \"aluminium\"\nbody = { kind = \"free\", mass_kg = 1e30 }",
+            "material = \"aluminium_rigid\"",
+            "material = \"aluminium_rigid\"\nbody = { kind = \"free\", mass_kg = 1e30 }",
         ),
         &["body.mass_kg", "1e30", "1e6"],
     );
