@@ -19,11 +19,18 @@ use linalg::solve_dense;
 use probe::Probe;
 use stops::{constrain, StopScratch};
 
-/// Most Newton iterations of the velocity prediction. While the springs stay engaged and no
-/// friction event falls in the step the model is affine in the velocity with a slope that only
-/// depends on the parameters and `dt`, so the slope kept from the last step makes one iteration
-/// exact; band crossings and stiction take two or three, with secant slopes.
+/// Newton iterations of the velocity prediction after which one whose residual is down to
+/// round-off ([`UNCONVERGED_TOL`]) stops. While the springs stay engaged and no friction event
+/// falls in the step the model is affine in the velocity with a slope that only depends on the
+/// parameters and `dt`, so the slope kept from the last step makes one iteration exact; band
+/// crossings and stiction take two or three, with secant slopes.
 const NEWTON_ITERATIONS: usize = 6;
+/// Most Newton iterations of a prediction still above [`UNCONVERGED_TOL`] after
+/// [`NEWTON_ITERATIONS`]. A stiff spring (`ω·dt` of several) whose band crossings fall in the
+/// step needs more: with the six-DOF arm on 1e4 N·m/rad springs at 1 ms, six left 135 of the
+/// first 237 steps unconverged (residuals up to 1) and the arm diverged; 50 leave none in 2 s
+/// (docs/coupling.md, "The stiff arm's divergence").
+const NEWTON_ITERATIONS_MAX: usize = 50;
 /// Relative finite-difference step of the prediction's torque sensitivity.
 const FD_STEP: f64 = 1e-6;
 /// The prediction has converged when every residual of the mean-velocity equation is below this
@@ -589,7 +596,7 @@ fn predict<J: JointSlots + ?Sized>(
     let mut best = f64::INFINITY;
     let mut converged = false;
     let mut iterations = 0;
-    for iteration in 0..=NEWTON_ITERATIONS {
+    for iteration in 0..=NEWTON_ITERATIONS_MAX {
         iterations = iteration;
         let mut norm: f64 = 0.0;
         for a in 0..na {
@@ -609,7 +616,10 @@ fn predict<J: JointSlots + ?Sized>(
             }
         }
         converged = norm <= RESIDUAL_TOL;
-        if converged || iteration == NEWTON_ITERATIONS {
+        // Past the usual budget only a residual above round-off keeps iterating, so a step
+        // that stalls at round-off ends where it always did.
+        let done = iteration >= NEWTON_ITERATIONS && best <= UNCONVERGED_TOL;
+        if converged || done || iteration == NEWTON_ITERATIONS_MAX {
             break;
         }
 
