@@ -17,7 +17,10 @@ use std::path::{Path, PathBuf};
 fn scenario_with_material(dir: &Path, name: &str) -> PathBuf {
     let text = shipped_scenario("strike_aluminium")
         .replace("duration_s = 3.0", "duration_s = 0.01")
-        .replace("material = \"aluminium_rigid\"", &format!("material = {name:?}"));
+        .replace(
+            "material = \"aluminium_rigid\"",
+            &format!("material = {name:?}"),
+        );
     write(dir, &format!("with_{name}.toml"), &text)
 }
 
