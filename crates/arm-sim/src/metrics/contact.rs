@@ -54,7 +54,8 @@ pub struct ContactMetrics {
     pub settling_time_s: Option<f64>,
     /// The oscillation over the final window: √2 × its RMS deviation from its mean, N.
     pub oscillation_amplitude_n: f64,
-    /// Its frequency from mean crossings, Hz (0 when none).
+    /// Its frequency from crossings of a band about its mean, Hz (0 when none; see
+    /// `docs/verdicts.md`).
     pub oscillation_frequency_hz: f64,
     /// Whether the step resolves that oscillation: its period is at least
     /// [`super::MIN_OSCILLATION_PERIOD_STEPS`] steps (true when there is none). An unresolved

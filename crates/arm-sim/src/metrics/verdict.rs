@@ -153,17 +153,48 @@ fn envelope(s: &[f64], block: usize) -> f64 {
     a[a.len() / 2]
 }
 
-/// The frequency of `s`'s oscillation about its mean from its mean crossings, Hz.
+/// The band whose crossings give the oscillation's frequency, as a fraction `h/RMS` of its RMS
+/// deviation: a crossing counts when the trace goes from below `mean − h` to above `mean + h`
+/// or back, so jitter narrower than the band cannot add crossings. A plain mean-crossing count
+/// of the hand's ring on aluminium (a 1.2 kHz tone with a few hundredths of a newton of
+/// step-to-step jitter on it) read 1833 Hz (`docs/verdicts.md`, "The hand's ring on aluminium").
+pub const CROSSING_BAND_FRACTION: f64 = 0.25;
+
+/// The frequency of `s`'s oscillation about its mean, Hz: its crossings of the band of
+/// ± [`CROSSING_BAND_FRACTION`] × its RMS deviation about the mean, two a period. A trace that
+/// never crosses the band (one-sided spikes on a steady force, whose mean they pull up by less
+/// than the band) is counted by its plain mean crossings: a spike rate, not a tone.
 fn frequency(s: &[f64], dt_s: f64) -> f64 {
     if s.len() < 2 {
         return 0.0;
     }
-    let mean = s.iter().sum::<f64>() / s.len() as f64;
-    let crossings = s
-        .windows(2)
-        .filter(|w| (w[0] - mean) * (w[1] - mean) < 0.0)
-        .count();
-    crossings as f64 / 2.0 / (s.len() as f64 * dt_s)
+    let n = s.len() as f64;
+    let mean = s.iter().sum::<f64>() / n;
+    let rms = (s.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / n).sqrt();
+    let band = CROSSING_BAND_FRACTION * rms;
+    // The side of the band the trace was last on: -1 below, +1 above, 0 not yet out of it.
+    let mut side = 0i8;
+    let mut crossings = 0usize;
+    for &x in s {
+        let now = if x > mean + band {
+            1
+        } else if x < mean - band {
+            -1
+        } else {
+            continue;
+        };
+        if side != 0 && now != side {
+            crossings += 1;
+        }
+        side = now;
+    }
+    if crossings == 0 {
+        crossings = s
+            .windows(2)
+            .filter(|w| (w[0] - mean) * (w[1] - mean) < 0.0)
+            .count();
+    }
+    crossings as f64 / 2.0 / (n * dt_s)
 }
 
 /// The verdict on trace `f` sampled every `dt_s` with episodes `spans` and final force
