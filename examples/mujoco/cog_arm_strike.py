@@ -57,7 +57,7 @@ CONTACT_ON_N = 0.05
 CONTACT_OFF_N = 0.01
 RUNAWAY_RAD_S = 100.0
 
-# Contact parameters of the plate. arm-sim's aluminium is rapier's rigid contact with friction 0.6
+# Contact parameters of the plate. arm-sim's aluminium_rigid is rapier's rigid contact with friction 0.6
 # and restitution 0.5, against the arm's rapier-default 0.5 and 0: rapier averages both, so the
 # pair has friction 0.55 and restitution 0.25. MuJoCo's contact is soft and has no restitution
 # coefficient; the plate is given the stiffest contact MuJoCo allows at this step (solref time
@@ -213,8 +213,8 @@ def build_model(scenario, plate_timeconst_s=None):
         shape = s["shape"]
         if shape["kind"] != "box" or s.get("body", {"kind": "fixed"}).get("kind", "fixed") != "fixed":
             raise ValueError(f"surface {s['name']}: only fixed boxes are supported by this example")
-        if s.get("material", "aluminium") != "aluminium" or any(s.get("rpy_rad", [0, 0, 0])):
-            raise ValueError(f"surface {s['name']}: only unrotated aluminium is supported")
+        if s.get("material") != "aluminium_rigid" or any(s.get("rpy_rad", [0, 0, 0])):
+            raise ValueError(f"surface {s['name']}: only unrotated aluminium_rigid is supported")
         g = spec.worldbody.add_geom(
             name=s["name"],
             type=mujoco.mjtGeom.mjGEOM_BOX,
