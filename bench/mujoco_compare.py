@@ -363,19 +363,25 @@ def physics_case(bench):
 # The comparison.
 
 
+def pin_to_cpu(cpu):
+    """Pins this process to core `cpu` for good (os.sched_setaffinity) and returns it, or None
+    when `cpu` is None, the platform cannot pin, or the core is not available."""
+    if cpu is None or not hasattr(os, "sched_setaffinity"):
+        return None
+    try:
+        os.sched_setaffinity(0, {cpu})
+    except OSError:
+        return None
+    return cpu
+
+
 def compare(rounds=5, repeat=5, substeps=None, arm_sim=ARM_SIM, cpu=0, scenario_path=SCENARIO, steps=None,
             log=None):
     """Rounds of (MuJoCo SEA-equivalent ×repeat, MuJoCo plain ×repeat, arm-sim bench --repeat
     repeat); returns the result dict (medians over rounds of each round's median). With `cpu`,
     this process is pinned to that core for good (os.sched_setaffinity) and arm-sim with taskset;
     `arm_sim` None times MuJoCo only."""
-    pinned = None
-    if cpu is not None and hasattr(os, "sched_setaffinity"):
-        try:
-            os.sched_setaffinity(0, {cpu})
-            pinned = cpu
-        except OSError:
-            pinned = None
+    pinned = pin_to_cpu(cpu)
     binary = ensure_arm_sim(arm_sim) if arm_sim else None
     scenario, sea, jobs = build_jobs(scenario_path, steps)
     for job in jobs.values():  # warm-up (and the checks)

@@ -89,13 +89,7 @@ class PluginJob:
 
 
 def compare(rounds=5, repeat=5, cpu=0, steps=None, log=None):
-    pinned = None
-    if cpu is not None and hasattr(os, "sched_setaffinity"):
-        try:
-            os.sched_setaffinity(0, {cpu})
-            pinned = cpu
-        except OSError:
-            pinned = None
+    pinned = mc.pin_to_cpu(cpu)
     scenario, _, jobs = mc.build_jobs(steps=steps)
     tendon = jobs["sea"]
     n = tendon.steps
