@@ -43,7 +43,7 @@ fn box_slides_to_a_stop_at_mu_g() {
     let body = world.bodies.insert(
         RigidBodyBuilder::dynamic()
             .translation(Vector::new(0.0, 0.0, 0.01))
-            .linvel(Vector::new(V0 as f32, 0.0, 0.0))
+            .linvel(Vector::new(V0, 0.0, 0.0))
             .can_sleep(false),
     );
     let block = world.colliders.insert_with_parent(
@@ -59,7 +59,7 @@ fn box_slides_to_a_stop_at_mu_g() {
     for _ in 0..steps {
         world.step();
     }
-    let v = f64::from(world.bodies[body].linvel().x);
+    let v = world.bodies[body].linvel().x;
     let expected = V0 - 0.6 * G * T_S;
     let lost_err = (V0 - v) / (V0 - expected) - 1.0;
     println!(

@@ -31,7 +31,7 @@ fn peak_force_is_v_sqrt_k_mu() {
     // The pad: a free slab whose -x face, at x = -0.01, is the compliant surface.
     let pad_body = world.bodies.insert(RigidBodyBuilder::dynamic());
     let pad = world.colliders.insert_with_parent(
-        ColliderBuilder::cuboid(0.01, 0.1, 0.1).mass(M2_KG as f32),
+        ColliderBuilder::cuboid(0.01, 0.1, 0.1).mass(M2_KG),
         pad_body,
         &mut world.bodies,
     );
@@ -54,10 +54,10 @@ fn peak_force_is_v_sqrt_k_mu() {
     let ball_body = world.bodies.insert(
         RigidBodyBuilder::dynamic()
             .translation(Vector::new(-0.01 - radius - 0.001, 0.0, 0.0))
-            .linvel(Vector::new(V_M_S as f32, 0.0, 0.0)),
+            .linvel(Vector::new(V_M_S, 0.0, 0.0)),
     );
     world.colliders.insert_with_parent(
-        ColliderBuilder::ball(radius).mass(M1_KG as f32),
+        ColliderBuilder::ball(radius).mass(M1_KG),
         ball_body,
         &mut world.bodies,
     );
@@ -78,8 +78,8 @@ fn peak_force_is_v_sqrt_k_mu() {
     let ratio = peak / expected_peak;
     let duration = steps_in_contact as f64 * DT_S;
     let (v1, v2) = (
-        f64::from(world.bodies[ball_body].linvel().x),
-        f64::from(world.bodies[pad_body].linvel().x),
+        world.bodies[ball_body].linvel().x,
+        world.bodies[pad_body].linvel().x,
     );
     println!(
         "peak {peak:.3} N vs v·√(kμ) {expected_peak:.3} N (ratio {ratio:.4}); contact \

@@ -72,13 +72,13 @@ fn rig(
         RigidBodyBuilder::dynamic()
             .can_sleep(false)
             .additional_mass_properties(MassProperties::new(
-                Vector::new(R as f32, 0.0, 0.0),
-                MASS as f32,
-                Vector::splat(i_com as f32),
+                Vector::new(R, 0.0, 0.0),
+                MASS,
+                Vector::splat(i_com),
             )),
     );
-    let ball = ColliderBuilder::ball(BALL as f32)
-        .translation(Vector::new(R as f32, 0.0, 0.0))
+    let ball = ColliderBuilder::ball(BALL)
+        .translation(Vector::new(R, 0.0, 0.0))
         .density(0.0)
         .build();
     world
@@ -100,18 +100,18 @@ fn rig(
         mb.update_rigid_bodies(&mut world.bodies, true);
         let dof = mb.link(link_id).expect("link").assembly_id();
         mb.damping_mut()[dof] = 0.0;
-        mb.generalized_velocity_mut()[dof] = (v0 / R) as f32;
+        mb.generalized_velocity_mut()[dof] = v0 / R;
     }
     let half = 0.05;
     let pad_body = world
         .bodies
         .insert(RigidBodyBuilder::fixed().translation(Vector::new(
-            R as f32,
-            (BALL - start_depth_m + half) as f32,
+            R,
+            BALL - start_depth_m + half,
             0.0,
         )));
     let pad = world.colliders.insert_with_parent(
-        ColliderBuilder::cuboid(half as f32, half as f32, half as f32).build(),
+        ColliderBuilder::cuboid(half, half, half).build(),
         pad_body,
         &mut world.bodies,
     );
@@ -137,7 +137,7 @@ fn rig(
 fn speed(world: &ContactWorld, joint: rapier3d::dynamics::MultibodyJointHandle) -> f64 {
     let (mb, link_id) = world.multibody_joints.get(joint).expect("multibody");
     let dof = mb.link(link_id).expect("link").assembly_id();
-    f64::from(mb.generalized_velocity()[dof]) * R
+    mb.generalized_velocity()[dof] * R
 }
 
 #[test]
@@ -149,14 +149,13 @@ fn held_contact_keeps_its_energy() {
         let w = omega_dt / DT;
         let (mut world, link, joint, k, m_eff) = rig(omega_dt, delta_eq, amplitude * w);
         let press = k * delta_eq;
-        world.bodies[link].add_torque(Vector::new(0.0, 0.0, (press * R) as f32), true);
+        world.bodies[link].add_torque(Vector::new(0.0, 0.0, press * R), true);
         let oscillation = 0.5 * k * amplitude * amplitude;
         // Depth from the ball centre's height: the pad's face is at BALL − δ_eq.
         let energy = |world: &ContactWorld| {
             let v = speed(world, joint);
             // In the coordinate rapier's sub-steps are trapezoidal in: half a sub-step back.
-            let depth = f64::from(world.bodies[link].mass_properties().world_com.y) + delta_eq
-                - 0.5 * H * v;
+            let depth = world.bodies[link].mass_properties().world_com.y + delta_eq - 0.5 * H * v;
             0.5 * m_eff * v * v + 0.5 * k * depth * depth - press * depth
         };
         // The first step has no mass matrix yet (rapier computes the link's mass properties at

@@ -58,7 +58,7 @@ fn no_adhesive_force_when_pulled_out_fast() {
     let mut world = ContactWorld::new([0.0; 3], 1e-4).expect("valid world");
     add_pad(&mut world, pad_material(alpha, 0.0));
     // 1 mm into the pad, leaving it upwards at 1 m/s: δ̇ = −1 m/s < −2/(3α).
-    let (radius, depth, speed) = (0.02f32, 1e-3f32, 1.0f32);
+    let (radius, depth, speed) = (0.02f64, 1e-3f64, 1.0f64);
     let ball = world.bodies.insert(
         RigidBodyBuilder::dynamic()
             .translation(Vector::new(0.0, radius - depth, 0.0))
@@ -104,7 +104,7 @@ fn no_adhesive_force_on_driven_separation() {
     let (alpha, g) = (10.0, 9.81);
     let mut world = ContactWorld::new([0.0, -g, 0.0], 1e-4).expect("valid world");
     add_pad(&mut world, pad_material(alpha, 0.0));
-    let radius = 0.02f32;
+    let radius = 0.02f64;
     let ball = world
         .bodies
         .insert(RigidBodyBuilder::dynamic().translation(Vector::new(0.0, radius - 9.81e-5, 0.0)));
@@ -118,7 +118,7 @@ fn no_adhesive_force_on_driven_separation() {
     for _ in 0..2000 {
         world.step();
     }
-    let pull = Vector::new(0.0, 10.0 * g as f32, 0.0);
+    let pull = Vector::new(0.0, 10.0 * g, 0.0);
     world.bodies[ball].add_force(pull, true);
 
     let (mut min_force, mut most_adhesive_law, mut clamped_steps) = (f64::INFINITY, 0.0f64, 0);
@@ -150,18 +150,18 @@ fn no_adhesive_force_on_driven_separation() {
 
 #[test]
 fn sliding_block_decelerates_at_mu_g() {
-    let (mu, g, mass, half) = (0.5, 9.81, 1.0, 0.05f32);
+    let (mu, g, mass, half) = (0.5, 9.81, 1.0, 0.05f64);
     let dt = 1e-3;
     let mut world = ContactWorld::new([0.0, -g, 0.0], dt).expect("valid world");
     add_pad(&mut world, pad_material(10.0, mu));
     // Start at the static penetration m·g/k, sliding along +x.
     let block = world.bodies.insert(
         RigidBodyBuilder::dynamic()
-            .translation(Vector::new(-0.5, half - (mass * g / K_N_PER_M) as f32, 0.0))
+            .translation(Vector::new(-0.5, half - (mass * g / K_N_PER_M), 0.0))
             .linvel(Vector::new(1.0, 0.0, 0.0)),
     );
     world.colliders.insert_with_parent(
-        ColliderBuilder::cuboid(half, half, half).mass(mass as f32),
+        ColliderBuilder::cuboid(half, half, half).mass(mass),
         block,
         &mut world.bodies,
     );
@@ -173,8 +173,8 @@ fn sliding_block_decelerates_at_mu_g() {
     for _ in 0..400 {
         let normal: f64 = world.step().iter().map(|s| s.normal_force_n).sum();
         let rb = &world.bodies[block];
-        let (t, vx) = (world.time_s(), f64::from(rb.linvel().x));
-        max_tilt = max_tilt.max(f64::from(rb.rotation().to_scaled_axis().length()));
+        let (t, vx) = (world.time_s(), rb.linvel().x);
+        max_tilt = max_tilt.max(rb.rotation().to_scaled_axis().length());
         if vx < 0.9 && vx > 0.2 {
             n += 1.0;
             st += t;

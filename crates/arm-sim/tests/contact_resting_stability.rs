@@ -36,11 +36,11 @@ fn ball_resting_on_rubber_at_1_ms_stays_put() {
         .bodies
         .insert(RigidBodyBuilder::dynamic().translation(Vector::new(
             0.0,
-            (equilibrium_y - 2e-5) as f32,
+            equilibrium_y - 2e-5,
             0.0,
         )));
     world.colliders.insert_with_parent(
-        ColliderBuilder::ball(radius as f32).mass(mass as f32),
+        ColliderBuilder::ball(radius).mass(mass),
         ball,
         &mut world.bodies,
     );
@@ -49,7 +49,7 @@ fn ball_resting_on_rubber_at_1_ms_stays_put() {
     for i in 0..1000 {
         let in_contact = !world.step().is_empty();
         assert!(in_contact, "the ball left the pad at step {i}");
-        let y = f64::from(world.bodies[ball].translation().y);
+        let y = world.bodies[ball].translation().y;
         amplitude[i / 100] = amplitude[i / 100].max((y - equilibrium_y).abs());
     }
     let ratio = amplitude[9] / amplitude[0];

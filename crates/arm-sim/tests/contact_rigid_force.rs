@@ -26,12 +26,12 @@ fn resting_box_force(dt_s: f64) -> ([f64; 3], [f64; 3], f64) {
     let floor = world
         .colliders
         .insert_with_parent(floor, floor_body, &mut world.bodies);
-    let half = 0.05f32;
+    let half = 0.05f64;
     let box_body = world
         .bodies
         .insert(RigidBodyBuilder::dynamic().translation(Vector::new(0.0, half, 0.0)));
     let mut block = ColliderBuilder::cuboid(half, half, half)
-        .mass(MASS_KG as f32)
+        .mass(MASS_KG)
         .build();
     Material::aluminium_rigid().apply_to_collider(&mut block);
     let block = world

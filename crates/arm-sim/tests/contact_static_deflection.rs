@@ -21,7 +21,7 @@ use rapier3d::prelude::{ColliderBuilder, RigidBodyBuilder, Vector};
 const MASS_KG: f64 = 2.0;
 const STIFFNESS_N_PER_M: f64 = 1e5;
 const G_M_S2: f64 = 9.81;
-const HALF_SIDE_M: f32 = 0.05;
+const HALF_SIDE_M: f64 = 0.05;
 
 #[test]
 fn box_on_pad_settles_at_mg_over_k() {
@@ -52,7 +52,7 @@ fn box_on_pad_settles_at_mg_over_k() {
         .bodies
         .insert(RigidBodyBuilder::dynamic().translation(Vector::new(0.0, HALF_SIDE_M, 0.0)));
     let box_collider = world.colliders.insert_with_parent(
-        ColliderBuilder::cuboid(HALF_SIDE_M, HALF_SIDE_M, HALF_SIDE_M).mass(MASS_KG as f32),
+        ColliderBuilder::cuboid(HALF_SIDE_M, HALF_SIDE_M, HALF_SIDE_M).mass(MASS_KG),
         box_body,
         &mut world.bodies,
     );
@@ -66,8 +66,8 @@ fn box_on_pad_settles_at_mg_over_k() {
             assert_eq!(samples.len(), 1, "one contact pair: {samples:?}");
             sum_sample += samples[0].penetration_m;
             sum_force += samples[0].normal_force_n;
-            let y = f64::from(world.bodies[box_body].translation().y);
-            sum_pose += f64::from(HALF_SIDE_M) - y;
+            let y = world.bodies[box_body].translation().y;
+            sum_pose += HALF_SIDE_M - y;
         }
     }
     let n = averaged as f64;

@@ -36,18 +36,15 @@ fn arm_energy(world: &ArmWorld) -> (f64, f64) {
     for link in mb.links() {
         let rb = &p.bodies[link.rigid_body_handle()];
         let v = mb.body_jacobian(link.link_id()) * qd;
-        let m = f64::from(rb.mass());
+        let m = rb.mass();
         let props = rb.mass_properties().local_mprops;
         let frame = link.local_to_world().rotation * props.principal_inertia_local_frame;
         let w = frame.inverse() * Vector::new(v[3], v[4], v[5]);
         let pi = props.principal_inertia();
-        ke += 0.5 * m * (0..3).map(|k| f64::from(v[k]).powi(2)).sum::<f64>();
-        ke += 0.5
-            * (f64::from(pi.x) * f64::from(w.x).powi(2)
-                + f64::from(pi.y) * f64::from(w.y).powi(2)
-                + f64::from(pi.z) * f64::from(w.z).powi(2));
+        ke += 0.5 * m * (0..3).map(|k| v[k].powi(2)).sum::<f64>();
+        ke += 0.5 * (pi.x * w.x.powi(2) + pi.y * w.y.powi(2) + pi.z * w.z.powi(2));
         let c = rb.center_of_mass();
-        pe -= m * (g[0] * f64::from(c.x) + g[1] * f64::from(c.y) + g[2] * f64::from(c.z));
+        pe -= m * (g[0] * c.x + g[1] * c.y + g[2] * c.z);
     }
     (ke, pe)
 }

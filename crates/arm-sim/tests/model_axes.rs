@@ -43,7 +43,7 @@ fn arm() -> ArmModel {
 }
 
 fn v64(v: Vector) -> [f64; 3] {
-    [f64::from(v.x), f64::from(v.y), f64::from(v.z)]
+    [v.x, v.y, v.z]
 }
 
 fn close(a: [f64; 3], b: [f64; 3], tol: f64) -> bool {
@@ -54,7 +54,7 @@ fn close(a: [f64; 3], b: [f64; 3], tol: f64) -> bool {
 fn raised_base() -> Pose {
     Pose::from_parts(
         Vector::new(0.1, -0.2, 1.2),
-        Rotation::from_axis_angle(Vector::Z, 30f32.to_radians()),
+        Rotation::from_axis_angle(Vector::Z, 30f64.to_radians()),
     )
 }
 
@@ -128,11 +128,9 @@ fn rapier_axes_match_the_design() {
             let parent_pose = *bodies[parent].position();
             let axis = v64(parent_pose.rotation * (frame1.rotation * Vector::X));
             let origin = v64(parent_pose * frame1.translation);
-            let want_axis =
-                v64(base.rotation
-                    * Vector::new(design[0] as f32, design[1] as f32, design[2] as f32));
+            let want_axis = v64(base.rotation * Vector::new(design[0], design[1], design[2]));
             let o = DESIGN_ORIGINS[k];
-            let want_origin = v64(base * Vector::new(o[0] as f32, o[1] as f32, o[2] as f32));
+            let want_origin = v64(base * Vector::new(o[0], o[1], o[2]));
             assert!(
                 close(axis, want_axis, F32_TOL),
                 "{name}: rapier axis {axis:?}, designed {want_axis:?}"
@@ -167,7 +165,7 @@ fn a_positive_rapier_coordinate_turns_the_child_as_the_model_does() {
         };
         let assembly_id = multibody.link(link_id).expect("link").assembly_id();
         let mut disp = vec![0.0; multibody.ndofs()];
-        disp[assembly_id] = angle as f32;
+        disp[assembly_id] = angle;
         multibody.apply_displacements(&disp);
         multibody.forward_kinematics(&bodies, false);
 

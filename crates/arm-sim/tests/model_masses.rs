@@ -20,7 +20,7 @@ use arm_sim::model::ArmModel;
 use rapier3d::prelude::*;
 use std::path::{Path, PathBuf};
 
-const EPS_F32: f64 = f32::EPSILON as f64;
+const EPS_F32: f64 = f64::EPSILON;
 
 fn cog_arm() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/cog_arm.urdf")
@@ -91,7 +91,7 @@ fn check(urdf: &Path) {
         let mp = &bodies[h].mass_properties().local_mprops;
 
         let m = link.inertial.mass.value;
-        let m_rapier = f64::from(mp.mass());
+        let m_rapier = mp.mass();
         rapier_total += m_rapier;
         assert!(
             (m_rapier - m).abs() <= 4.0 * EPS_F32 * m,
@@ -102,7 +102,7 @@ fn check(urdf: &Path) {
         let com_scale = com.iter().fold(0.0_f64, |a, c| a.max(c.abs()));
         let c = mp.local_com;
         for (k, (got, want)) in [c.x, c.y, c.z].iter().zip(com).enumerate() {
-            let err = (f64::from(*got) - want).abs();
+            let err = ((*got) - want).abs();
             assert!(
                 err <= 2.0 * EPS_F32 * com_scale + 1e-12,
                 "{name}: COM[{k}] {got} in rapier vs {want} in the URDF"
@@ -115,7 +115,7 @@ fn check(urdf: &Path) {
         let scale = want.iter().flatten().fold(0.0_f64, |a, v| a.max(v.abs()));
         for (r, row) in want.iter().enumerate() {
             for (c, w) in row.iter().enumerate() {
-                let g = f64::from(cols[c][r]);
+                let g = cols[c][r];
                 assert!(
                     (g - w).abs() <= 32.0 * EPS_F32 * scale,
                     "{name}: inertia[{r}][{c}] {g:e} in rapier vs {w:e} in the URDF \

@@ -3,11 +3,14 @@
 //! rigid contact) and the rubber pad (the compliant contact) for 10 s, the torque's oscillation
 //! over the last second is no larger than over the second second.
 //!
-//! "No growth" is `late ≤ 1.1·early + 1 mN·m` (`HoldFigures::stable`). The 10 % and 1 mN·m
-//! allow for the noise of the sensed torque the loop feeds back (the 8-bit converter's step is
-//! 2.5 V/256 over 0.39 V/(N·m) = 25 mN·m, and with the sensor noise it keeps a steady RMS of
-//! about 10 mN·m, which varies from window to window by a few per cent); a growing contact
-//! oscillation exceeds it within seconds. Each gain set is first checked to be passive by the
+//! "No growth" is `late ≤ 1.25·early + 1 mN·m` (`HoldFigures::stable`), each the median of four
+//! one-second RMS windows ([1, 5) s and the last four seconds). The sensed torque the loop feeds
+//! back is noisy (the 8-bit converter's step is 2.5 V/256 over 0.39 V/(N·m) = 25 mN·m; with the
+//! sensor noise it keeps a steady RMS of about 10 mN·m): measured over a 30 s hold of the preset
+//! on rubber, single one-second windows scatter over 8.0–17.0 mN·m with no trend (so the former
+//! `late ≤ 1.1·early + 1 mN·m` on single windows passed or failed by chance: 10.1 → 12.2 failed
+//! it after the switch to rapier's f64 build), medians of four over 10.3–11.7 mN·m (14 %); 25 %
+//! is that spread with room. A growing contact oscillation exceeds it within seconds. Each gain set is first checked to be passive by the
 //! continuous-time analysis (`passivity_continuous`), so the test cannot silently use a set that
 //! is not.
 //!

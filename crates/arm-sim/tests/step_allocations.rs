@@ -105,7 +105,7 @@ fn the_per_step_path_allocates_nothing() {
         // Whether a link is within the contacts' participation band of the (Hertzian, rounded)
         // plate: parry then computes the pair's manifold, and for a rounded box or a cylinder it
         // does so by GJK and EPA, whose polytope parry allocates afresh each call.
-        let band = world.physics.contacts.participation_gap_m() as f32;
+        let band = world.physics.contacts.participation_gap_m();
         let plate_box = world.physics.colliders[plate].compute_aabb().loosened(band);
         let touching = world.physics.colliders.iter().any(|(h, c)| {
             h != plate

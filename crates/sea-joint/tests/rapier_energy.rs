@@ -38,7 +38,7 @@ use sea_joint::rapier::{AttachmentId, Coupling, SeaDrive, SingleLinkRig};
 use sea_joint::{williamson1995, Command, SeaJoint};
 
 /// The link's inertia about the joint, kg·m², as rapier stores it.
-const LINK_INERTIA: f32 = 0.05;
+const LINK_INERTIA: f64 = 0.05;
 /// Initial spring twist, rad.
 const TWIST: f64 = 0.05;
 
@@ -80,7 +80,7 @@ fn oscillate_with(
     let half_band = 0.5 * params.gearbox.backlash_rad;
     let mut sea = SeaJoint::new(params).expect("valid params");
     sea.reset(0.0, 0.0, TWIST + half_band, 0.0).expect("finite");
-    let mut rig = SingleLinkRig::new(f64::from(LINK_INERTIA), 1.0, 0.0).expect("rig");
+    let mut rig = SingleLinkRig::new(LINK_INERTIA, 1.0, 0.0).expect("rig");
     rig.world.gravity = Vector::ZERO;
     let mut drive = SeaDrive::new();
     drive.set_coupling(coupling);
@@ -95,7 +95,7 @@ fn oscillate_with(
         )
         .expect("attach");
     setup(&mut rig, &mut drive);
-    let j = f64::from(LINK_INERTIA);
+    let j = LINK_INERTIA;
     let energy = |rig: &SingleLinkRig, drive: &SeaDrive| {
         let w = rig.velocity_rad_s();
         0.5 * j * w * w + drive.joint(id).expect("attached").stored_energy_j()
@@ -225,7 +225,7 @@ fn explicit_coupling_loses_energy() {
 fn two_mass_period_matches_theory() {
     let p = passive(1.0, false);
     let jm = p.reflected_inertia_kg_m2();
-    let jl = f64::from(LINK_INERTIA);
+    let jl = LINK_INERTIA;
     let w = |k: f64| (k * (1.0 / jl + 1.0 / jm)).sqrt();
     // Half a period on each side of the bilinear spring.
     let period = std::f64::consts::PI
@@ -246,12 +246,12 @@ fn two_mass_period_matches_theory() {
 /// base —(SEA 1)— link 1 —(SEA 2)— link 2. Checks the coupled prediction of one multibody.
 #[test]
 fn two_seas_on_one_chain_conserve_energy() {
-    let (j1, j2) = (0.04f32, 0.02f32);
+    let (j1, j2) = (0.04f64, 0.02f64);
     let mut world = PhysicsWorld::new();
     world.gravity = Vector::ZERO;
     world.integration_parameters.dt = 1e-3;
     let base = world.insert_body(RigidBodyBuilder::fixed());
-    let link = |world: &mut PhysicsWorld, j: f32| {
+    let link = |world: &mut PhysicsWorld, j: f64| {
         let body = RigidBodyBuilder::dynamic()
             .can_sleep(false)
             .additional_mass_properties(MassProperties::new(Vector::ZERO, 1.0, Vector::splat(j)));
@@ -292,11 +292,11 @@ fn two_seas_on_one_chain_conserve_energy() {
     let a2 = attach("elbow", h2, -0.03);
     let velocity = |world: &PhysicsWorld, h| {
         let (mb, id) = world.multibody_joints.get(h).expect("joint");
-        f64::from(mb.joint_velocity(mb.link(id).expect("link"))[0])
+        mb.joint_velocity(mb.link(id).expect("link"))[0]
     };
     let energy = |world: &PhysicsWorld, drive: &SeaDrive| {
         let (w1, w2) = (velocity(world, h1), velocity(world, h2));
-        let kinetic = 0.5 * f64::from(j1) * w1 * w1 + 0.5 * f64::from(j2) * (w1 + w2).powi(2);
+        let kinetic = 0.5 * j1 * w1 * w1 + 0.5 * j2 * (w1 + w2).powi(2);
         let stored = |a| drive.joint(a).expect("attached").stored_energy_j();
         kinetic + stored(a1) + stored(a2)
     };
@@ -319,7 +319,7 @@ fn full_preset_pendulum_only_loses_energy() {
     let mut sea = SeaJoint::new(williamson1995()).expect("valid");
     sea.set_command(Command::Off).expect("finite");
     // 1 kg at 0.1 m, released horizontal.
-    let mut rig = SingleLinkRig::new(f64::from(LINK_INERTIA), 1.0, 0.1).expect("rig");
+    let mut rig = SingleLinkRig::new(LINK_INERTIA, 1.0, 0.1).expect("rig");
     let mut drive = SeaDrive::new();
     let id = drive
         .attach(
@@ -331,14 +331,11 @@ fn full_preset_pendulum_only_loses_energy() {
             sea,
         )
         .expect("attach");
-    let g = f64::from(-rig.world.gravity.y);
+    let g = -rig.world.gravity.y;
     let energy = |rig: &SingleLinkRig, drive: &SeaDrive| {
         let (w, q) = (rig.velocity_rad_s(), rig.angle_rad());
         let j = drive.joint(id).expect("attached");
-        0.5 * f64::from(LINK_INERTIA) * w * w
-            + g * 0.1 * q.sin()
-            + j.stored_energy_j()
-            + j.magnetic_energy_j()
+        0.5 * LINK_INERTIA * w * w + g * 0.1 * q.sin() + j.stored_energy_j() + j.magnetic_energy_j()
             - j.energy().electrical_input_j
     };
     let e0 = energy(&rig, &drive);

@@ -39,7 +39,7 @@ fn chain() -> (PhysicsWorld, rapier3d::dynamics::MultibodyJointHandle) {
                 .additional_mass_properties(MassProperties::new(
                     com,
                     mass,
-                    Vector::new(0.002, 0.003, 0.004) * (k + 1) as f32,
+                    Vector::new(0.002, 0.003, 0.004) * (k + 1) as f64,
                 )),
         );
         let joint = RevoluteJointBuilder::new(axis).local_anchor1(if k == 0 {
@@ -61,7 +61,7 @@ fn chain() -> (PhysicsWorld, rapier3d::dynamics::MultibodyJointHandle) {
     let handle = last.expect("inserted");
     let (mb, _) = world.multibody_joints.get_mut(handle).expect("multibody");
     mb.forward_kinematics(&world.bodies, true);
-    for (k, angle) in [0.4f32, -0.7, 0.3, 1.1].into_iter().enumerate() {
+    for (k, angle) in [0.4f64, -0.7, 0.3, 1.1].into_iter().enumerate() {
         if let Some(link) = mb.link_mut(k + 1) {
             link.joint.apply_displacement(&[angle]);
         }
@@ -69,7 +69,7 @@ fn chain() -> (PhysicsWorld, rapier3d::dynamics::MultibodyJointHandle) {
     mb.forward_kinematics(&world.bodies, true);
     mb.update_rigid_bodies(&mut world.bodies, true);
     for (g, a) in mb.armature_mut().iter_mut().enumerate() {
-        *a = 0.001 * g as f32;
+        *a = 0.001 * g as f64;
     }
     (world, handle)
 }
@@ -92,10 +92,10 @@ fn both(mb: &Multibody, world: &PhysicsWorld) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) 
         x[c] = 1.0;
         assert!(inverse.solve(&mut x));
         ours.push(x);
-        let mut y = rapier3d::na::DVector::<f32>::zeros(n);
+        let mut y = rapier3d::na::DVector::<f64>::zeros(n);
         y[c] = 1.0;
         assert!(lu.solve_mut(&mut y));
-        theirs.push(y.iter().map(|&v| f64::from(v)).collect());
+        theirs.push(y.iter().copied().collect());
     }
     (ours, theirs)
 }

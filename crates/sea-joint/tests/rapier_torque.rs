@@ -21,7 +21,7 @@ use rapier3d::pipeline::PhysicsWorld;
 use sea_joint::rapier::{SeaDrive, SingleLinkRig};
 use sea_joint::{Command, SeaJoint};
 
-const J: f32 = 0.05;
+const J: f64 = 0.05;
 
 fn driven_sea(torque_nm: f64) -> SeaJoint {
     let mut sea = SeaJoint::new(support::ideal_controlled()).expect("valid");
@@ -32,12 +32,12 @@ fn driven_sea(torque_nm: f64) -> SeaJoint {
 
 fn velocity(world: &PhysicsWorld, h: rapier3d::dynamics::MultibodyJointHandle) -> f64 {
     let (mb, id) = world.multibody_joints.get(h).expect("joint");
-    f64::from(mb.joint_velocity(mb.link(id).expect("link"))[0])
+    mb.joint_velocity(mb.link(id).expect("link"))[0]
 }
 
 #[test]
 fn link_acceleration_equals_torque_over_inertia() {
-    let mut rig = SingleLinkRig::new(f64::from(J), 1.0, 0.0).expect("rig");
+    let mut rig = SingleLinkRig::new(J, 1.0, 0.0).expect("rig");
     rig.world.gravity = Vector::ZERO;
     let mut drive = SeaDrive::new();
     let id = drive
@@ -50,7 +50,7 @@ fn link_acceleration_equals_torque_over_inertia() {
             driven_sea(1.0),
         )
         .expect("attach");
-    let j = f64::from(J);
+    let j = J;
     let mut worst: f64 = 0.0;
     let mut peak_torque: f64 = 0.0;
     for _ in 0..400 {
@@ -80,12 +80,12 @@ fn link_acceleration_equals_torque_over_inertia() {
 
 #[test]
 fn reaction_on_a_free_parent_conserves_angular_momentum() {
-    let (j1, j2) = (0.08f32, J);
+    let (j1, j2) = (0.08f64, J);
     let mut world = PhysicsWorld::new();
     world.gravity = Vector::ZERO;
     world.integration_parameters.dt = 1e-3;
     let base = world.insert_body(RigidBodyBuilder::fixed());
-    let mut link = |j: f32| {
+    let mut link = |j: f64| {
         let h = world.insert_body(
             RigidBodyBuilder::dynamic()
                 .can_sleep(false)
@@ -131,7 +131,7 @@ fn reaction_on_a_free_parent_conserves_angular_momentum() {
     for _ in 0..500 {
         support::step_world(&mut drive, &mut world);
         let (w1, w2) = (velocity(&world, free), velocity(&world, driven));
-        let (a, b) = (f64::from(j1) * w1, f64::from(j2) * (w1 + w2));
+        let (a, b) = (j1 * w1, j2 * (w1 + w2));
         peak = peak.max(a.abs()).max(b.abs());
         worst = worst.max((a + b).abs());
     }
@@ -150,7 +150,7 @@ fn torque_follows_a_tilted_axis() {
     let mut world = PhysicsWorld::new();
     world.gravity = Vector::ZERO;
     world.integration_parameters.dt = 1e-3;
-    let turn = Rotation::from_axis_angle(Vector::Y, std::f32::consts::FRAC_PI_2);
+    let turn = Rotation::from_axis_angle(Vector::Y, std::f64::consts::FRAC_PI_2);
     let base = world.insert_body(
         RigidBodyBuilder::fixed().pose(Pose::from_parts(Vector::new(0.0, 1.0, 0.0), turn)),
     );
@@ -177,7 +177,7 @@ fn torque_follows_a_tilted_axis() {
             driven_sea(1.0),
         )
         .expect("attach");
-    let j = f64::from(J);
+    let j = J;
     for _ in 0..300 {
         let w0 = velocity(&world, joint);
         drive
@@ -190,8 +190,8 @@ fn torque_follows_a_tilted_axis() {
         // The torque the drive put on the link is along the joint axis in world frame.
         let user = world.bodies[link].user_torque();
         let torque = drive.attachment(id).expect("attached").torque_nm();
-        let along = f64::from(user.dot(world_axis));
-        let across = f64::from((user - world_axis * user.dot(world_axis)).length());
+        let along = user.dot(world_axis);
+        let across = (user - world_axis * user.dot(world_axis)).length();
         assert!((along - torque).abs() <= 1e-5 * (1.0 + torque.abs()));
         assert!(across <= 1e-5 * (1.0 + torque.abs()));
         world.step();
@@ -212,7 +212,7 @@ fn one_drive_serves_separate_multibodies() {
     world.integration_parameters.dt = 1e-3;
     let mut drive = SeaDrive::new();
     let mut rigs = Vec::new();
-    for (i, (j, torque)) in [(0.05f32, 1.0), (0.02f32, -0.5)].into_iter().enumerate() {
+    for (i, (j, torque)) in [(0.05f64, 1.0), (0.02f64, -0.5)].into_iter().enumerate() {
         let base = world.insert_body(RigidBodyBuilder::fixed());
         let link = world.insert_body(
             RigidBodyBuilder::dynamic()
@@ -238,7 +238,7 @@ fn one_drive_serves_separate_multibodies() {
                 driven_sea(torque),
             )
             .expect("attach");
-        rigs.push((joint, id, f64::from(j), torque));
+        rigs.push((joint, id, j, torque));
     }
     for _ in 0..300 {
         let before: Vec<f64> = rigs.iter().map(|r| velocity(&world, r.0)).collect();

@@ -32,13 +32,13 @@ fn dof_of(world: &PhysicsWorld, h: MultibodyJointHandle) -> usize {
     mb.link(id).expect("link").assembly_id()
 }
 
-fn set_velocity(world: &mut PhysicsWorld, h: MultibodyJointHandle, w: f32) {
+fn set_velocity(world: &mut PhysicsWorld, h: MultibodyJointHandle, w: f64) {
     let dof = dof_of(world, h);
     let (mb, _) = world.multibody_joints.get_mut(h).expect("joint");
     mb.generalized_velocity_mut()[dof] = w;
 }
 
-fn damping_of(world: &PhysicsWorld, h: MultibodyJointHandle) -> f32 {
+fn damping_of(world: &PhysicsWorld, h: MultibodyJointHandle) -> f64 {
     let dof = dof_of(world, h);
     let (mb, _) = world.multibody_joints.get(h).expect("joint");
     mb.damping()[dof]
@@ -257,7 +257,7 @@ fn the_drive_takes_back_only_its_own_torque() {
     // step's added.
     let user = w.bodies[rig.link].user_torque();
     assert!(
-        (f64::from(user.z) - (7.0 + torque)).abs() < 1e-5,
+        (user.z - (7.0 + torque)).abs() < 1e-5,
         "{user:?} vs 7 + {torque}"
     );
     assert_eq!((user.x, user.y), (0.0, 0.0));
@@ -364,7 +364,7 @@ fn bad_input_is_an_error_naming_the_joint() {
     assert!(error_text(&e).contains("negative"));
 
     let mut params = w.integration_parameters;
-    for dt in [0.0, -1e-3, f32::NAN] {
+    for dt in [0.0, -1e-3, f64::NAN] {
         params.dt = dt;
         let e = drive
             .apply(&params, &mut w.bodies, &mut w.multibody_joints)

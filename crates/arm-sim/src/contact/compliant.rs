@@ -353,7 +353,7 @@ impl CompliantContacts {
         colliders: &ColliderSet,
         multibody_joints: &MultibodyJointSet,
     ) -> &[ContactSample] {
-        let dt = f64::from(params.dt);
+        let dt = params.dt;
         // rapier's sub-steps, counted as the SEA drive counts them.
         let substeps = solver_substeps(params, bodies.iter().map(|(_, rb)| rb));
         self.samples.clear();
@@ -476,8 +476,8 @@ impl CompliantContacts {
 
         for w in self.held.drain(..) {
             if let Some(rb) = bodies.get_mut(w.body) {
-                rb.add_force(-w.force.as_vec3(), false);
-                rb.add_torque(-w.torque.as_vec3(), false);
+                rb.add_force(-w.force, false);
+                rb.add_torque(-w.torque, false);
             }
         }
         if dt_valid {
@@ -486,16 +486,16 @@ impl CompliantContacts {
                     continue;
                 };
                 if self.force_bodies.contains(&w.body) {
-                    rb.add_force(w.force.as_vec3(), true);
-                    rb.add_torque(w.torque.as_vec3(), true);
+                    rb.add_force(w.force, true);
+                    rb.add_torque(w.torque, true);
                     self.held.push(Wrench {
                         body: w.body,
                         force: w.force,
                         torque: w.torque,
                     });
                 } else {
-                    rb.apply_impulse((w.force * dt).as_vec3(), true);
-                    rb.apply_torque_impulse((w.torque * dt).as_vec3(), true);
+                    rb.apply_impulse(w.force * dt, true);
+                    rb.apply_torque_impulse(w.torque * dt, true);
                 }
             }
         }
@@ -561,7 +561,7 @@ mod tests {
 
     fn params_for(dt: f64) -> IntegrationParameters {
         IntegrationParameters {
-            dt: dt as f32,
+            dt,
             ..IntegrationParameters::default()
         }
     }
@@ -652,8 +652,8 @@ mod tests {
         assert!((s.normal_world[1] - 1.0).abs() < 1e-6, "{s:?}");
         assert!((s.point_world[0] - 0.03).abs() < 1e-6, "{s:?}");
         // Momentum kicks: +F·dt on the ball, −F·dt on the pad.
-        let p_ball = f64::from(bodies[ball_body].linvel().y) * 1.0;
-        let p_pad = f64::from(bodies[pad_body].linvel().y) * 3.0;
+        let p_ball = bodies[ball_body].linvel().y * 1.0;
+        let p_pad = bodies[pad_body].linvel().y * 3.0;
         assert!((p_ball - 100.0 * dt).abs() < 1e-5, "{p_ball}");
         assert!((p_ball + p_pad).abs() < 1e-6, "{p_ball} {p_pad}");
         // The ball's force passes through its centre; the pad's is off centre by 0.03 m.

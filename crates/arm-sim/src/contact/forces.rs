@@ -36,10 +36,10 @@ fn inverse_mass_along(rb: Option<&RigidBody>, point: DVec3, dir: DVec3) -> f64 {
 /// along `nj`, 1/kg.
 pub(super) fn rigid_coupling(rb: &RigidBody, pi: DVec3, ni: DVec3, pj: DVec3, nj: DVec3) -> f64 {
     let mp = rb.mass_properties();
-    let com = mp.world_com.as_dvec3();
+    let com = mp.world_com;
     let (ri_x_n, rj_x_n) = ((pi - com).cross(ni), (pj - com).cross(nj));
-    let angular = (mp.effective_world_inv_inertia * rj_x_n.as_vec3()).as_dvec3();
-    ni.dot(mp.effective_inv_mass.as_dvec3() * nj) + ri_x_n.dot(angular)
+    let angular = mp.effective_world_inv_inertia * rj_x_n;
+    ni.dot(mp.effective_inv_mass * nj) + ri_x_n.dot(angular)
 }
 
 /// Adds `force` at `point` to the body's accumulated wrench (dynamic bodies only).
@@ -47,7 +47,7 @@ fn accumulate(wrenches: &mut Vec<Wrench>, body: BodyRef, point: DVec3, force: DV
     let Some((rb, handle)) = body.filter(|(rb, _)| rb.is_dynamic()) else {
         return;
     };
-    let torque = (point - rb.mass_properties().world_com.as_dvec3()).cross(force);
+    let torque = (point - rb.mass_properties().world_com).cross(force);
     match wrenches.iter_mut().find(|w| w.body == handle) {
         Some(w) => {
             w.force += force;

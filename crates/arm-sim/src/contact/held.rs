@@ -120,11 +120,9 @@ impl HeldSolver {
                 coupled = coupled && solved && self.link_mass.add_coupling(&mut self.coupling);
                 continue;
             }
-            let com = rb.mass_properties().world_com.as_dvec3();
+            let com = rb.mass_properties().world_com;
             for (v, &(point, normal)) in self.normal_velocities.iter_mut().zip(&self.point_dirs) {
-                *v += sign
-                    * (rb.linvel().as_dvec3() + rb.angvel().as_dvec3().cross(point - com))
-                        .dot(normal);
+                *v += sign * (rb.linvel() + rb.angvel().cross(point - com)).dot(normal);
             }
             if held {
                 // A held body that is not a usable link: no coupling for the pair.

@@ -60,10 +60,10 @@ pub fn stiffness(effective_modulus_pa: f64, effective_radius_m: f64) -> f64 {
 pub fn local_radius_m(shape: &dyn Shape, local_point: DVec3, edge_radius_m: f64) -> f64 {
     let tol = edge_radius_m;
     match shape.as_typed_shape() {
-        TypedShape::Ball(b) => f64::from(b.radius),
-        TypedShape::Capsule(c) => f64::from(c.radius),
+        TypedShape::Ball(b) => b.radius,
+        TypedShape::Capsule(c) => c.radius,
         TypedShape::Cuboid(c) => {
-            let h = c.half_extents.as_dvec3();
+            let h = c.half_extents;
             let near = (0..3)
                 .filter(|&i| local_point[i].abs() >= h[i] - tol)
                 .count();
@@ -75,29 +75,29 @@ pub fn local_radius_m(shape: &dyn Shape, local_point: DVec3, edge_radius_m: f64)
         }
         TypedShape::Cylinder(c) => {
             let radial = local_point.x.hypot(local_point.z);
-            let side = radial >= f64::from(c.radius) - tol;
-            let cap = local_point.y.abs() >= f64::from(c.half_height) - tol;
+            let side = radial >= c.radius - tol;
+            let cap = local_point.y.abs() >= c.half_height - tol;
             match (side, cap) {
                 (true, true) => edge_radius_m,
-                (true, false) => f64::from(c.radius),
+                (true, false) => c.radius,
                 _ => f64::INFINITY,
             }
         }
         TypedShape::RoundCuboid(r) => {
             // Flat where the point lies beyond the inner box in one direction only (a face), on
             // the round where it lies beyond it in two or three (an edge or a corner).
-            let h = r.inner_shape.half_extents.as_dvec3();
+            let h = r.inner_shape.half_extents;
             let beyond = (0..3).filter(|&i| local_point[i].abs() > h[i]).count();
             if beyond >= 2 {
-                f64::from(r.border_radius)
+                r.border_radius
             } else {
                 f64::INFINITY
             }
         }
-        TypedShape::RoundCylinder(r) => f64::from(r.border_radius),
-        TypedShape::RoundCone(r) => f64::from(r.border_radius),
-        TypedShape::RoundConvexPolyhedron(r) => f64::from(r.border_radius),
-        TypedShape::RoundTriangle(r) => f64::from(r.border_radius),
+        TypedShape::RoundCylinder(r) => r.border_radius,
+        TypedShape::RoundCone(r) => r.border_radius,
+        TypedShape::RoundConvexPolyhedron(r) => r.border_radius,
+        TypedShape::RoundTriangle(r) => r.border_radius,
         _ => f64::INFINITY,
     }
 }
@@ -135,7 +135,7 @@ impl HertzImpact {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rapier3d::glamx::Vec3;
+    use rapier3d::glamx::DVec3;
     use rapier3d::parry::shape::{Ball, Cuboid, Cylinder, RoundShape};
 
     fn steel() -> Elastic {
@@ -172,7 +172,7 @@ mod tests {
     fn local_radii_of_the_shapes() {
         let ball = Ball::new(0.03);
         assert!((local_radius_m(&ball, DVec3::new(0.0, 0.0, -0.03), 1e-3) - 0.03).abs() < 1e-9);
-        let cube = Cuboid::new(Vec3::new(0.1, 0.05, 0.01));
+        let cube = Cuboid::new(DVec3::new(0.1, 0.05, 0.01));
         // Face centre, an edge, a corner.
         let face = DVec3::new(0.0, 0.0, 0.01);
         assert_eq!(local_radius_m(&cube, face, 1e-3), f64::INFINITY);
@@ -189,14 +189,14 @@ mod tests {
         assert_eq!(local_radius_m(&cyl, cap, 1e-3), f64::INFINITY);
         // A rounded cuboid: inner half extents 0.05, border 2 mm.
         let round = RoundShape {
-            inner_shape: Cuboid::new(Vec3::splat(0.05)),
+            inner_shape: Cuboid::new(DVec3::splat(0.05)),
             border_radius: 2e-3,
         };
         let on_face = DVec3::new(0.01, 0.052, -0.03);
         assert_eq!(local_radius_m(&round, on_face, 1e-3), f64::INFINITY);
         let s = 2e-3 / 2f64.sqrt();
         let on_edge = DVec3::new(0.05 + s, 0.05 + s, 0.0);
-        assert_eq!(local_radius_m(&round, on_edge, 1e-3), f64::from(2e-3f32));
+        assert_eq!(local_radius_m(&round, on_edge, 1e-3), 2e-3);
     }
 
     #[test]

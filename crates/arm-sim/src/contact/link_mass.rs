@@ -61,7 +61,7 @@ impl LinkInverseMass {
         let link_id = multibody_joints.rigid_body_link(body)?;
         let mb = multibody_joints.get_multibody(link_id.multibody)?;
         let ndofs = mb.ndofs();
-        let com = bodies.get(body)?.mass_properties().world_com.as_dvec3();
+        let com = bodies.get(body)?.mass_properties().world_com;
         let jac = mb.body_jacobian(link_id.id);
         if ndofs == 0 || jac.ncols() != ndofs {
             return None;
@@ -90,11 +90,11 @@ impl LinkInverseMass {
             self.rows.resize(start + nr, 0.0);
             let mut velocity = 0.0;
             for j in 0..ndofs {
-                let c = |k: usize| f64::from(jac[(k, j)]);
+                let c = |k: usize| jac[(k, j)];
                 let lin = DVec3::new(c(0), c(1), c(2));
                 let ang = DVec3::new(c(3), c(4), c(5));
                 let u = lin.dot(dir) + ang.dot(r_x_n);
-                velocity += u * f64::from(q_dot[j]);
+                velocity += u * q_dot[j];
                 if let Some(r) = mass.and_then(|m| m.reduced_index(j)) {
                     self.rows[start + r] = u;
                 }

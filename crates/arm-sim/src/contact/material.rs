@@ -368,8 +368,8 @@ impl Material {
     /// Hands friction and restitution to rapier's collider (as `f32`), for a rigid surface whose
     /// contacts rapier resolves. Harmless on a compliant surface, whose rapier contacts are off.
     pub fn apply_to_collider(&self, collider: &mut Collider) {
-        collider.set_friction(self.friction as f32);
-        collider.set_restitution(self.restitution as f32);
+        collider.set_friction(self.friction);
+        collider.set_restitution(self.restitution);
     }
 }
 

@@ -51,8 +51,8 @@ impl Motion {
             let pose = rb.position();
             self.current.push(BodyPose {
                 body,
-                rotation: pose.rotation.as_dquat(),
-                translation: pose.translation.as_dvec3(),
+                rotation: pose.rotation,
+                translation: pose.translation,
             });
         }
     }
@@ -71,11 +71,11 @@ impl Motion {
         if let (Some(before), Some(since)) = (before, self.since) {
             // Where the material point now at `point` was a step ago.
             let now = rb.position();
-            let local = now.rotation.as_dquat().inverse() * (point - now.translation.as_dvec3());
+            let local = now.rotation.inverse() * (point - now.translation);
             let then = before.rotation * local + before.translation;
             return (point - then) / since;
         }
-        let com = rb.mass_properties().world_com.as_dvec3();
-        rb.linvel().as_dvec3() + rb.angvel().as_dvec3().cross(point - com)
+        let com = rb.mass_properties().world_com;
+        rb.linvel() + rb.angvel().cross(point - com)
     }
 }

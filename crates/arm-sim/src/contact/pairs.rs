@@ -234,7 +234,7 @@ impl PairCache {
                 &pos12,
                 shape_s.shape(),
                 shape_o.shape(),
-                band_m as f32,
+                band_m,
                 &mut self.manifolds,
                 &mut self.workspace,
             )
@@ -243,9 +243,7 @@ impl PairCache {
         for m in &self.manifolds {
             let world1 = m.subshape_pos1().prepend_to(pose_s);
             let world2 = m.subshape_pos2().prepend_to(pose_o);
-            let normal = (world1.rotation * m.local_n1)
-                .as_dvec3()
-                .normalize_or_zero();
+            let normal = (world1.rotation * m.local_n1).normalize_or_zero();
             if normal == DVec3::ZERO {
                 continue;
             }
@@ -253,24 +251,20 @@ impl PairCache {
                 subshape(shape_s.shape(), m.subshape1),
                 subshape(shape_o.shape(), m.subshape2),
             );
-            for c in m.points.iter().filter(|c| f64::from(c.dist) < band_m) {
-                let p1 = (world1 * c.local_p1).as_dvec3();
-                let p2 = (world2 * c.local_p2).as_dvec3();
+            for c in m.points.iter().filter(|c| c.dist < band_m) {
+                let p1 = world1 * c.local_p1;
+                let p2 = world2 * c.local_p2;
                 // Midway between the two surfaces' points: the same point of application on
                 // both bodies, so the pair exerts no net torque.
                 let point = 0.5 * (p1 + p2);
                 points.push(ContactPoint {
                     point,
                     normal,
-                    depth_m: -f64::from(c.dist),
+                    depth_m: -c.dist,
                     relative_velocity: motion.velocity_at(body_o, point)
                         - motion.velocity_at(body_s, point),
                     stiffness_factor: edges.map_or(1.0, |edges| {
-                        hertz_factor(
-                            (sub_s, c.local_p1.as_dvec3()),
-                            (sub_o, c.local_p2.as_dvec3()),
-                            edges,
-                        )
+                        hertz_factor((sub_s, c.local_p1), (sub_o, c.local_p2), edges)
                     }),
                 });
             }

@@ -52,14 +52,14 @@ pub fn rigid_contact_force(
             -1.0
         };
         let impulse = pair.total_impulse();
-        let impulse_magnitude = f64::from(pair.total_impulse_magnitude());
+        let impulse_magnitude = pair.total_impulse_magnitude();
         if impulse_magnitude == 0.0 {
             continue;
         }
         pairs_in_contact += 1;
         magnitude += impulse_magnitude / dt_s;
         for (f, j) in force.iter_mut().zip(impulse.to_array()) {
-            *f += sign * f64::from(j) / dt_s;
+            *f += sign * j / dt_s;
         }
     }
     Ok(RigidContactForce {

@@ -73,7 +73,7 @@ impl ContactWorld {
             });
         }
         let integration_parameters = IntegrationParameters {
-            dt: dt_s as f32,
+            dt: dt_s,
             ..IntegrationParameters::default()
         };
         Ok(Self {
@@ -120,7 +120,7 @@ impl ContactWorld {
             &mut MultibodyJointSet,
         ) -> Result<(), E>,
     ) -> Result<&[ContactSample], E> {
-        let dt = f64::from(self.integration_parameters.dt);
+        let dt = self.integration_parameters.dt;
         self.contacts.apply_forces(
             &self.integration_parameters,
             &mut self.bodies,
@@ -137,7 +137,7 @@ impl ContactWorld {
             self.contacts.forget_motion();
             return Err(e);
         }
-        let gravity = DVec3::from_array(self.gravity_m_s2).as_vec3();
+        let gravity = DVec3::from_array(self.gravity_m_s2);
         self.pipeline.step(
             gravity,
             &self.integration_parameters,
@@ -162,11 +162,7 @@ impl ContactWorld {
         &self,
         collider: ColliderHandle,
     ) -> Result<RigidContactForce, ContactError> {
-        rigid_contact_force(
-            &self.narrow_phase,
-            collider,
-            f64::from(self.integration_parameters.dt),
-        )
+        rigid_contact_force(&self.narrow_phase, collider, self.integration_parameters.dt)
     }
 }
 
@@ -200,11 +196,11 @@ mod tests {
         // weight of 1 kg gives +10.19 m/s².
         world
             .step_with(|_, bodies, _| {
-                bodies[body].add_force(rapier3d::glamx::Vec3::new(0.0, 20.0, 0.0), true);
+                bodies[body].add_force(DVec3::new(0.0, 20.0, 0.0), true);
                 Ok::<(), ()>(())
             })
             .expect("no error");
-        let vy = f64::from(world.bodies[body].linvel().y);
+        let vy = world.bodies[body].linvel().y;
         assert!((vy - (20.0 - 9.81) * 1e-3).abs() < 1e-5, "vy = {vy}");
         let t = world.time_s();
         let err = world

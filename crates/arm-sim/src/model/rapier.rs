@@ -6,7 +6,7 @@ use super::urdf::check_structure;
 use super::{ArmHandles, ArmModel, LinkSpec};
 use rapier3d::dynamics::{MassProperties, MultibodyJointSet, RigidBodySet};
 use rapier3d::geometry::ColliderSet;
-use rapier3d::math::{Matrix, Pose, Real, Rotation, Vector};
+use rapier3d::math::{Matrix, Pose, Rotation, Vector};
 use rapier3d_urdf::{UrdfLoaderOptions, UrdfMultibodyOptions, UrdfRobot};
 use std::path::Path;
 
@@ -140,17 +140,13 @@ impl ArmModel {
 fn link_mass_properties(spec: &LinkSpec) -> MassProperties {
     let (moments, axes) = symmetric_eigen(&spec.inertia_kg_m2);
     let principal = Vector::new(
-        moments[0].max(0.0) as Real,
-        moments[1].max(0.0) as Real,
-        moments[2].max(0.0) as Real,
+        moments[0].max(0.0),
+        moments[1].max(0.0),
+        moments[2].max(0.0),
     );
-    let column = |c: usize| Vector::new(axes[0][c] as Real, axes[1][c] as Real, axes[2][c] as Real);
+    let column = |c: usize| Vector::new(axes[0][c], axes[1][c], axes[2][c]);
     let frame =
         Rotation::from_mat3(&Matrix::from_cols(column(0), column(1), column(2))).normalize();
-    let com = Vector::new(
-        spec.com[0] as Real,
-        spec.com[1] as Real,
-        spec.com[2] as Real,
-    );
-    MassProperties::with_principal_inertia_frame(com, spec.mass_kg as Real, principal, frame)
+    let com = Vector::new(spec.com[0], spec.com[1], spec.com[2]);
+    MassProperties::with_principal_inertia_frame(com, spec.mass_kg, principal, frame)
 }

@@ -141,7 +141,7 @@ pub fn run_sine_with_trace(
     let w = test.w_rad_s;
     let period = TAU / w;
     let settle = test.settle_s.max(test.settle_periods * period);
-    let dt = f64::from(rig.world.integration_parameters.dt);
+    let dt = rig.world.integration_parameters.dt;
     let settle_steps = (settle / dt).ceil() as usize;
     let measure_steps = ((test.measure_periods as f64 * period) / dt)
         .round()

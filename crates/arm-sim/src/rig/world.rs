@@ -8,7 +8,7 @@ use rapier3d::dynamics::{
     JointAxis, MassProperties, MotorModel, MultibodyJointHandle, RigidBodyBuilder, RigidBodyHandle,
 };
 use rapier3d::geometry::{ColliderBuilder, ColliderHandle};
-use rapier3d::math::{Pose, Real, Vector};
+use rapier3d::math::{Pose, Vector};
 use sea_joint::rapier::{AttachOptions, AttachmentId, RapierAdapterError, SeaDrive};
 use sea_joint::{ActuatorParams, Command, SeaJoint, StepError};
 
@@ -211,7 +211,7 @@ impl RigWorld {
         if fixture == Fixture::Driven {
             // The position motor's rotor, reflected through its gear, turns with the shaft.
             if let Some(rb) = world.bodies.get_mut(link) {
-                let i = POSITION_MOTOR_INERTIA_KG_M2 as Real;
+                let i = POSITION_MOTOR_INERTIA_KG_M2;
                 rb.set_additional_mass_properties(
                     MassProperties::new(Vector::ZERO, 0.0, Vector::new(i, i, i)),
                     true,
@@ -251,8 +251,8 @@ impl RigWorld {
                         JointAxis::AngX,
                         0.0,
                         0.0,
-                        POSITION_MOTOR_STIFFNESS_NM_PER_RAD as Real,
-                        POSITION_MOTOR_DAMPING_NM_S_PER_RAD as Real,
+                        POSITION_MOTOR_STIFFNESS_NM_PER_RAD,
+                        POSITION_MOTOR_DAMPING_NM_S_PER_RAD,
                     );
                 }
                 Fixture::Free | Fixture::Surface(_) => {}
@@ -262,11 +262,7 @@ impl RigWorld {
             material.validate(&material.name)?;
             // The plate's face at y = pad radius + gap, centred on the pad, 6 cm square.
             let half = Vector::new(0.03, 0.005, 0.03);
-            let centre = Vector::new(
-                PAD_CENTRE_M as Real,
-                (PAD_RADIUS_M + PLATE_GAP_M) as Real + half.y,
-                0.0,
-            );
+            let centre = Vector::new(PAD_CENTRE_M, (PAD_RADIUS_M + PLATE_GAP_M) + half.y, 0.0);
             let body = world
                 .bodies
                 .insert(RigidBodyBuilder::fixed().translation(centre).build());
@@ -328,10 +324,10 @@ impl RigWorld {
                 if let Some(l) = mb.link_mut(link_id) {
                     l.joint.data.set_motor(
                         JointAxis::AngX,
-                        self.target.0 as Real,
-                        self.target.1 as Real,
-                        POSITION_MOTOR_STIFFNESS_NM_PER_RAD as Real,
-                        POSITION_MOTOR_DAMPING_NM_S_PER_RAD as Real,
+                        self.target.0,
+                        self.target.1,
+                        POSITION_MOTOR_STIFFNESS_NM_PER_RAD,
+                        POSITION_MOTOR_DAMPING_NM_S_PER_RAD,
                     );
                 }
             }

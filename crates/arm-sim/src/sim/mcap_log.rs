@@ -160,15 +160,15 @@ fn write_step<W: Write + Seek>(
                     parent_frame_id: "world".into(),
                     child_frame_id: name.clone(),
                     translation: Vector3 {
-                        x: f64::from(tr.x),
-                        y: f64::from(tr.y),
-                        z: f64::from(tr.z),
+                        x: tr.x,
+                        y: tr.y,
+                        z: tr.z,
                     },
                     rotation: Quaternion {
-                        x: f64::from(q.x),
-                        y: f64::from(q.y),
-                        z: f64::from(q.z),
-                        w: f64::from(q.w),
+                        x: q.x,
+                        y: q.y,
+                        z: q.z,
+                        w: q.w,
                     },
                 })
             })

@@ -117,7 +117,7 @@ impl Runner {
         let joints = world.joints.len();
         let surfaces = world.surfaces.len();
         Ok(Self {
-            dt_s: f64::from(world.physics.integration_parameters.dt),
+            dt_s: world.physics.integration_parameters.dt,
             world,
             dt_requested_s,
             steps,

@@ -12,7 +12,7 @@ use rapier3d::dynamics::{
     RigidBodySet,
 };
 use rapier3d::geometry::{ColliderBuilder, ColliderHandle, ColliderSet};
-use rapier3d::glamx::{EulerRot, Quat, Vec3};
+use rapier3d::glamx::{DQuat, DVec3, EulerRot};
 use rapier3d::math::Pose;
 use sea_joint::rapier::{AttachmentId, SeaDrive};
 use sea_joint::SeaJoint;
@@ -143,8 +143,8 @@ impl std::fmt::Debug for ArmWorld {
 
 /// `xyz` and roll–pitch–yaw (URDF convention, `Rz·Ry·Rx`) as a rapier pose.
 pub fn pose(xyz: [f64; 3], rpy: [f64; 3]) -> Pose {
-    let rot = Quat::from_euler(EulerRot::ZYX, rpy[2] as f32, rpy[1] as f32, rpy[0] as f32);
-    Pose::from_parts(Vec3::new(xyz[0] as f32, xyz[1] as f32, xyz[2] as f32), rot)
+    let rot = DQuat::from_euler(EulerRot::ZYX, rpy[2], rpy[1], rpy[0]);
+    Pose::from_parts(DVec3::new(xyz[0], xyz[1], xyz[2]), rot)
 }
 
 impl ArmWorld {
@@ -216,7 +216,7 @@ impl ArmWorld {
             };
             if let Some((mb, link_id)) = multibody_joints.get_mut(handle) {
                 if let Some(link) = mb.link_mut(link_id) {
-                    link.joint.apply_displacement(&[*angle as f32]);
+                    link.joint.apply_displacement(&[*angle]);
                 }
             }
         }
@@ -269,17 +269,13 @@ impl ArmWorld {
         }
 
         // Gravity in the base frame, for the model's static torques.
-        let g_world = Vec3::new(
-            s.world.gravity_m_s2[0] as f32,
-            s.world.gravity_m_s2[1] as f32,
-            s.world.gravity_m_s2[2] as f32,
+        let g_world = DVec3::new(
+            s.world.gravity_m_s2[0],
+            s.world.gravity_m_s2[1],
+            s.world.gravity_m_s2[2],
         );
         let g_base = base.rotation.inverse() * g_world;
-        let gravity_base_m_s2 = [
-            f64::from(g_base.x),
-            f64::from(g_base.y),
-            f64::from(g_base.z),
-        ];
+        let gravity_base_m_s2 = [g_base.x, g_base.y, g_base.z];
         if s.arm.gravity_compensation {
             // Start in static equilibrium: each spring pre-twisted to carry its joint's gravity
             // load (past the backlash band on the loaded side), so the arm does not drop at t = 0.
@@ -342,7 +338,7 @@ impl ArmWorld {
                     reason,
                 })
             })?;
-            let velocity = |v: [f64; 3]| Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32);
+            let velocity = |v: [f64; 3]| DVec3::new(v[0], v[1], v[2]);
             let (rb, mass_kg) = match spec.body {
                 BodySpec::Fixed => (RigidBodyBuilder::fixed().pose(p).build(), None),
                 BodySpec::Free {
@@ -376,23 +372,18 @@ impl ArmWorld {
                         let r = e
                             .edge_radius_m
                             .min(0.5 * h.iter().copied().fold(f64::INFINITY, f64::min));
-                        ColliderBuilder::round_cuboid(
-                            (h[0] - r) as f32,
-                            (h[1] - r) as f32,
-                            (h[2] - r) as f32,
-                            r as f32,
-                        )
+                        ColliderBuilder::round_cuboid(h[0] - r, h[1] - r, h[2] - r, r)
                     }
-                    None => ColliderBuilder::cuboid(h[0] as f32, h[1] as f32, h[2] as f32),
+                    None => ColliderBuilder::cuboid(h[0], h[1], h[2]),
                 },
-                ShapeSpec::Sphere { radius_m } => ColliderBuilder::ball(radius_m as f32),
+                ShapeSpec::Sphere { radius_m } => ColliderBuilder::ball(radius_m),
                 ShapeSpec::Cylinder {
                     radius_m,
                     half_height_m,
-                } => ColliderBuilder::cylinder(half_height_m as f32, radius_m as f32),
+                } => ColliderBuilder::cylinder(half_height_m, radius_m),
             };
             if let Some(m) = mass_kg {
-                builder = builder.mass(m as f32);
+                builder = builder.mass(m);
             }
             let mut collider = builder.build();
             material.apply_to_collider(&mut collider);
@@ -513,7 +504,7 @@ impl ArmWorld {
     /// Normal contact force on each surface this step, N, in scenario order.
     pub fn surface_forces(&self, out: &mut Vec<f64>) {
         out.clear();
-        let dt = f64::from(self.physics.integration_parameters.dt);
+        let dt = self.physics.integration_parameters.dt;
         for s in &self.surfaces {
             let f = match s.material.kind {
                 MaterialKind::Compliant => {

@@ -112,19 +112,11 @@ impl Recorder {
 fn plate(world: &mut ContactWorld, x_m: f64, plate: Material) {
     let body = world
         .bodies
-        .insert(RigidBodyBuilder::fixed().translation(Vector::new(
-            x_m as f32,
-            0.0,
-            -PLATE_HALF_M as f32,
-        )));
+        .insert(RigidBodyBuilder::fixed().translation(Vector::new(x_m, 0.0, -PLATE_HALF_M)));
     let collider = world.colliders.insert_with_parent(
-        ColliderBuilder::cuboid(
-            PLATE_HALF_M as f32,
-            PLATE_HALF_M as f32,
-            PLATE_HALF_M as f32,
-        )
-        .friction(0.0)
-        .build(),
+        ColliderBuilder::cuboid(PLATE_HALF_M, PLATE_HALF_M, PLATE_HALF_M)
+            .friction(0.0)
+            .build(),
         body,
         &mut world.bodies,
     );
@@ -147,13 +139,13 @@ pub fn free_impact(
     let start = BALL_M + 2.0 * speed_m_s * dt_s;
     let body = world.bodies.insert(
         RigidBodyBuilder::dynamic()
-            .translation(Vector::new(0.0, 0.0, start as f32))
-            .linvel(Vector::new(0.0, 0.0, -speed_m_s as f32))
+            .translation(Vector::new(0.0, 0.0, start))
+            .linvel(Vector::new(0.0, 0.0, -speed_m_s))
             .can_sleep(false),
     );
     let collider = world.colliders.insert_with_parent(
-        ColliderBuilder::ball(BALL_M as f32)
-            .mass(MASS_KG as f32)
+        ColliderBuilder::ball(BALL_M)
+            .mass(MASS_KG)
             .friction(0.0)
             .build(),
         body,
@@ -165,14 +157,14 @@ pub fn free_impact(
         .expect("valid ball material");
     let mut rec = Recorder::new(dt_s);
     for _ in 0..1_000_000 {
-        let gap = f64::from(world.bodies[body].translation().z) - BALL_M;
+        let gap = world.bodies[body].translation().z - BALL_M;
         let force: f64 = world.step().iter().map(|s| s.normal_force_n).sum();
         rec.record(gap, force);
         if rec.done() {
             break;
         }
     }
-    rec.measured(f64::from(world.bodies[body].linvel().z))
+    rec.measured(world.bodies[body].linvel().z)
 }
 
 /// The pendulum's effective mass at the ball's centre, kg.
@@ -194,24 +186,20 @@ pub fn link_impact(
     let start = BALL_M + 2.0 * speed_m_s * dt_s;
     let base = world
         .bodies
-        .insert(RigidBodyBuilder::fixed().translation(Vector::new(
-            -ARM_M as f32,
-            0.0,
-            start as f32,
-        )));
+        .insert(RigidBodyBuilder::fixed().translation(Vector::new(-ARM_M, 0.0, start)));
     let link = world.bodies.insert(
         RigidBodyBuilder::dynamic()
-            .translation(Vector::new(-ARM_M as f32, 0.0, start as f32))
+            .translation(Vector::new(-ARM_M, 0.0, start))
             .can_sleep(false)
             .additional_mass_properties(MassProperties::new(
-                Vector::new(ARM_M as f32, 0.0, 0.0),
-                MASS_KG as f32,
-                Vector::splat(BALL_INERTIA as f32),
+                Vector::new(ARM_M, 0.0, 0.0),
+                MASS_KG,
+                Vector::splat(BALL_INERTIA),
             )),
     );
     let collider = world.colliders.insert_with_parent(
-        ColliderBuilder::ball(BALL_M as f32)
-            .translation(Vector::new(ARM_M as f32, 0.0, 0.0))
+        ColliderBuilder::ball(BALL_M)
+            .translation(Vector::new(ARM_M, 0.0, 0.0))
             .density(0.0)
             .friction(0.0)
             .build(),
@@ -229,7 +217,7 @@ pub fn link_impact(
         let dof = mb.link(link_id).expect("link").assembly_id();
         mb.damping_mut()[dof] = 0.0;
         // Rotating about +y takes +x to −z: the ball moves down at ω·ARM.
-        mb.generalized_velocity_mut()[dof] = (speed_m_s / ARM_M) as f32;
+        mb.generalized_velocity_mut()[dof] = speed_m_s / ARM_M;
     }
     plate(&mut world, 0.0, plate_material);
     world
@@ -241,12 +229,12 @@ pub fn link_impact(
     let mut rebound = 0.0;
     for _ in 0..1_000_000 {
         let centre = world.colliders[collider].position().translation;
-        let gap = f64::from(centre.z) - BALL_M;
+        let gap = centre.z - BALL_M;
         let force: f64 = world.step().iter().map(|s| s.normal_force_n).sum();
         rec.record(gap, force);
         let (mb, link_id) = world.multibody_joints.get(joint).expect("multibody");
         let dof = mb.link(link_id).expect("link").assembly_id();
-        rebound = -f64::from(mb.generalized_velocity()[dof]) * ARM_M;
+        rebound = -mb.generalized_velocity()[dof] * ARM_M;
         if rec.done() {
             break;
         }

@@ -157,14 +157,14 @@ impl MultibodyInverseMass {
                 return false;
             };
             let props = &rb.mass_properties().local_mprops;
-            let mass = f64::from(props.mass());
+            let mass = props.mass();
             let principal = props.principal_inertia();
             let frame = link.local_to_world().rotation * props.principal_inertia_local_frame;
             let axes = [frame * Vector::X, frame * Vector::Y, frame * Vector::Z];
             let mut inertia = [[0.0f64; 3]; 3];
             for (p, e) in axes.iter().enumerate() {
-                let ip = f64::from(principal[p]);
-                let e = [f64::from(e.x), f64::from(e.y), f64::from(e.z)];
+                let ip = principal[p];
+                let e = [e.x, e.y, e.z];
                 for r in 0..3 {
                     for c in 0..3 {
                         inertia[r][c] += ip * e[r] * e[c];
@@ -180,7 +180,7 @@ impl MultibodyInverseMass {
                 if r1 == NONE {
                     continue;
                 }
-                let j1: [f64; 6] = std::array::from_fn(|k| f64::from(jac[(k, c1)]));
+                let j1: [f64; 6] = std::array::from_fn(|k| jac[(k, c1)]);
                 if j1.iter().all(|&x| x == 0.0) {
                     continue;
                 }
@@ -200,7 +200,7 @@ impl MultibodyInverseMass {
                     }
                     let mut s = 0.0;
                     for (k, m) in mj1.iter().enumerate() {
-                        s += m * f64::from(jac[(k, c2)]);
+                        s += m * jac[(k, c2)];
                     }
                     matrix[r1 * nr + r2] += s;
                 }
@@ -208,7 +208,7 @@ impl MultibodyInverseMass {
         }
         for (g, &r) in reduced.iter().enumerate() {
             if r != NONE {
-                matrix[r * nr + r] += mb.armature().get(g).map_or(0.0, |&a| f64::from(a));
+                matrix[r * nr + r] += mb.armature().get(g).map_or(0.0, |&a| a);
             }
         }
         true

@@ -8,7 +8,6 @@ mod links;
 mod mass;
 mod rig;
 mod step;
-mod step_length;
 mod substeps;
 
 pub use crate::coupling::Coupling;
@@ -25,9 +24,7 @@ use rapier3d::dynamics::{
     IntegrationParameters, JointAxis, JointMotor, MultibodyJointHandle, MultibodyJointSet,
     RigidBodyHandle, RigidBodySet,
 };
-use rapier3d::math::Real;
 use step::{drive_multibody, Counters, Scratch, StepSettings};
-use step_length::decimal_step_s;
 
 /// A set of SEA joints driving DOFs of rapier multibody joints. See the [module](self) docs.
 #[derive(Debug, Clone, Default)]
@@ -37,8 +34,6 @@ pub struct SeaDrive {
     coupling: Coupling,
     counters: Counters,
     scratch: Scratch,
-    /// rapier's `dt` (its `f32` bits) and the step the joints are given for it, s.
-    step_length: (u32, f64),
     /// Whether the multibodies' poses and body jacobians are those rapier's last step left
     /// (its last sub-step ends with a forward kinematics): then the drive need not run its own.
     /// Cleared by [`SeaDrive::attach`] and [`SeaDrive::forget_history`], set by a step.
@@ -178,10 +173,10 @@ impl SeaDrive {
             return Err(RapierAdapterError::Kinematic { name, handle });
         }
         let dof = link.assembly_id() + local;
-        let angle = f64::from(link.joint().coords()[axis_index]);
-        let velocity = f64::from(mb.joint_velocity(link)[local]);
+        let angle = link.joint().coords()[axis_index];
+        let velocity = mb.joint_velocity(link)[local];
         if let Some(d) = mb.damping_mut().get_mut(dof) {
-            *d = damping as Real;
+            *d = damping;
         }
         if let Some(link) = mb.link_mut(link_index) {
             if !options.keep_rapier_motor {
@@ -304,11 +299,7 @@ impl SeaDrive {
         bodies: &mut RigidBodySet,
         multibody_joints: &mut MultibodyJointSet,
     ) -> Result<(), RapierAdapterError> {
-        // The step as the user wrote it (`step_length`), cached per f32 value.
-        if self.step_length.0 != params.dt.to_bits() {
-            self.step_length = (params.dt.to_bits(), decimal_step_s(params.dt));
-        }
-        let dt = self.step_length.1;
+        let dt = params.dt;
         if !(dt.is_finite() && dt > 0.0) {
             return Err(RapierAdapterError::BadStep { dt });
         }
@@ -318,7 +309,6 @@ impl SeaDrive {
             coupling,
             counters,
             scratch,
-            step_length: _,
             kinematics_current,
         } = self;
         // Check every attachment's multibody first, so that a refused step leaves every torque

@@ -5,7 +5,7 @@ use rapier3d::dynamics::{
     JointAxis, MassProperties, MultibodyJointHandle, RevoluteJointBuilder, RigidBodyBuilder,
     RigidBodyHandle,
 };
-use rapier3d::math::{Real, Vector};
+use rapier3d::math::Vector;
 use rapier3d::pipeline::PhysicsWorld;
 
 /// A fixed base and one link on a revolute multibody joint about the world Z axis through the
@@ -74,14 +74,14 @@ impl SingleLinkRig {
         let mut world = PhysicsWorld::new();
         world.integration_parameters.dt = 1e-3;
         let base = world.insert_body(RigidBodyBuilder::fixed());
-        let com = Vector::new(com_offset_m as Real, 0.0, 0.0);
-        let i = at_com as Real;
+        let com = Vector::new(com_offset_m, 0.0, 0.0);
+        let i = at_com;
         let link = world.insert_body(
             RigidBodyBuilder::dynamic()
                 .can_sleep(false)
                 .additional_mass_properties(MassProperties::new(
                     com,
-                    mass_kg as Real,
+                    mass_kg,
                     Vector::new(i, i, i),
                 )),
         );
@@ -127,9 +127,7 @@ impl SingleLinkRig {
             .multibody_joints
             .get(self.joint)
             .and_then(|(mb, id)| mb.link(id))
-            .map_or(f64::NAN, |l| {
-                f64::from(l.joint().coords()[self.axis as usize])
-            })
+            .map_or(f64::NAN, |l| l.joint().coords()[self.axis as usize])
     }
 
     /// The joint's velocity (the multibody's generalised velocity, current after a step),

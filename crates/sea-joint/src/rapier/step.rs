@@ -7,7 +7,7 @@ use super::{Attachment, Coupling, RapierAdapterError};
 use crate::coupling::{Coupler, CouplingError, DofInput, DofOutput, DofStop, JointSlots, StepSpec};
 use crate::SeaJoint;
 use rapier3d::dynamics::{JointAxesMask, Multibody, MultibodyLink, RigidBodyHandle, RigidBodySet};
-use rapier3d::math::{Real, Vector};
+use rapier3d::math::Vector;
 
 /// Per-attachment working values of one step.
 #[derive(Debug, Clone, Copy)]
@@ -137,8 +137,8 @@ pub(super) fn drive_multibody(
             }
         })?;
         let rotation = parent.local_to_world().rotation * link.joint().data.local_frame1.rotation;
-        let angle = f64::from(link.joint().coords()[axis_index]);
-        let velocity = f64::from(mb.joint_velocity(link)[local]);
+        let angle = link.joint().coords()[axis_index];
+        let velocity = mb.joint_velocity(link)[local];
         scratch.dofs.push(DofInput {
             angle_rad: angle,
             velocity_rad_s: velocity,
@@ -229,7 +229,7 @@ pub(super) fn drive_multibody(
 
     // Put the torques on the links, and remember them to take back next step.
     for (wk, out) in scratch.work.iter().zip(&scratch.out) {
-        let torque = wk.axis_world * (out.torque_nm as Real);
+        let torque = wk.axis_world * out.torque_nm;
         if let Some(rb) = bodies.get_mut(wk.child) {
             rb.add_torque(torque, true);
         }

@@ -66,7 +66,7 @@ pub fn run_trace(
     motion: &(dyn Fn(f64) -> (f64, f64) + Sync),
 ) -> Result<Trace, RigError> {
     let mut rig = RigWorld::new(model, Some(actuator), fixture, CONTACT_DT_S)?;
-    let dt = f64::from(rig.world.integration_parameters.dt);
+    let dt = rig.world.integration_parameters.dt;
     let steps = (duration_s / dt).round() as usize;
     let mut tr = Trace::default();
     for k in 0..steps {
@@ -160,19 +160,23 @@ pub fn step_figures(tr: &Trace, rising: bool) -> StepFigures {
 /// second and over the last second.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct HoldFigures {
-    /// RMS deviation over [1, 2] s, N·m.
+    /// Median of the RMS deviations over the four seconds [1, 5) s, one per second, N·m.
     pub early_rms_nm: f64,
-    /// RMS deviation over the last second, N·m.
+    /// Median of the RMS deviations over the last four seconds, one per second, N·m.
     pub late_rms_nm: f64,
     /// Mean torque over the last second, N·m.
     pub late_mean_nm: f64,
 }
 
 impl HoldFigures {
-    /// No growth: the late oscillation is no larger than the early one, allowing 10 % and
-    /// 1 mN·m for the noise of the sensed torque the loop feeds back.
+    /// No growth: the late oscillation is at most 25 % and 1 mN·m above the early one (the
+    /// 1 mN·m, 1/25 of a converter step, for runs with ideal sensors that start silent). The sensed torque's
+    /// noise (its 8-bit converter and sensor noise, about 10 mN·m RMS) makes single one-second
+    /// windows scatter by ±50 % (8.0–17.0 mN·m over a 30 s hold of the preset on rubber, no
+    /// trend), medians of four by at most 14 % (10.3–11.7 mN·m); 25 % is that spread with
+    /// room, and a growing oscillation passes it within seconds.
     pub fn stable(&self) -> bool {
-        self.late_rms_nm.is_finite() && self.late_rms_nm <= 1.1 * self.early_rms_nm + 1e-3
+        self.late_rms_nm.is_finite() && self.late_rms_nm <= 1.25 * self.early_rms_nm + 1e-3
     }
 }
 
@@ -204,8 +208,15 @@ pub fn hold(
         &move |_| torque,
         &|_| (0.0, 0.0),
     )?;
-    let (early, _) = window_rms(&tr, 1.0, 2.0);
-    let (late, mean) = window_rms(&tr, seconds - 1.0, seconds);
+    let median_rms = |from_s: f64| {
+        let mut r: [f64; 4] =
+            std::array::from_fn(|k| window_rms(&tr, from_s + k as f64, from_s + k as f64 + 1.0).0);
+        r.sort_by(f64::total_cmp);
+        0.5 * (r[1] + r[2])
+    };
+    let early = median_rms(1.0);
+    let late = median_rms(seconds - 4.0);
+    let (_, mean) = window_rms(&tr, seconds - 1.0, seconds);
     Ok((
         HoldFigures {
             early_rms_nm: early,
@@ -599,7 +610,8 @@ mod tests {
         };
         assert!(f(0.010, 0.0105).stable());
         assert!(f(0.0, 0.0009).stable());
-        assert!(!f(0.010, 0.013).stable());
+        assert!(f(0.010, 0.0134).stable());
+        assert!(!f(0.010, 0.014).stable());
         assert!(!f(0.010, f64::NAN).stable());
     }
 
