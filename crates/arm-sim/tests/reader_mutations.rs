@@ -72,7 +72,7 @@ fn judged<T, E: std::error::Error + 'static>(r: Result<T, E>) -> Option<T> {
 #[test]
 fn scenario_mutants_never_panic_and_are_refused_as_bad_input() {
     let paths = files("scenarios", ".toml");
-    assert_eq!(paths.len(), 6);
+    assert_eq!(paths.len(), 8);
     mutants(&paths, 60, 1, |path, text| {
         let Some(s) = judged(arm_sim::scenario::parse_scenario(path, text)) else {
             return false;

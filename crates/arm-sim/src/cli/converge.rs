@@ -13,7 +13,9 @@ use clap::Args;
 use rayon::prelude::*;
 use std::path::PathBuf;
 
-/// The shipped scenarios, the default set.
+/// The shipped scenarios on rapier's rigid contact and the lumped rubber pad, the default set (the
+/// Hertzian ones step at 25 and 6.25 µs, and test `hard_surface_dt_convergence` checks their
+/// step; their references at a tenth of it would take minutes).
 const SHIPPED: [&str; 6] = [
     "scenarios/strike_aluminium.toml",
     "scenarios/strike_rubber.toml",
@@ -26,7 +28,7 @@ const SHIPPED: [&str; 6] = [
 /// Arguments of `arm-sim converge`.
 #[derive(Debug, Args)]
 pub struct ConvergeArgs {
-    /// The scenario files (default: the six shipped scenarios).
+    /// The scenario files (default: the six shipped scenarios that step at 1 or 0.2 ms).
     pub scenarios: Vec<PathBuf>,
     /// rapier sub-steps to check, replacing each scenario's own `world.substeps`; repeat for
     /// several (one table row each).
