@@ -1,7 +1,9 @@
-//! The shipped Hertzian hard-surface scenarios resolve their impacts: the run's peak contact
-//! force at the scenario's own step is within 5 % of the peak at a quarter of that step (the
-//! issue's criterion), and the peak is resolved (at least 5 samples above half of it,
-//! `metrics/episodes.rs`) at both steps.
+//! The shipped hard-surface scenarios either resolve their impacts or say that they do not. The
+//! Hertzian ones resolve them: the run's peak contact force at the scenario's own step is within
+//! 5 % of the peak at a quarter of that step (the criterion), and the peak is resolved (at
+//! least 5 samples above half of it, `metrics/episodes.rs`) at both steps. The ones on rapier's
+//! rigid contact (`aluminium_rigid`, 1 ms) flag their peak as not resolved: it is an impulse per
+//! step, not a force.
 //!
 //! Each run stops shortly after the impacts that carry the peak (0.85 s for the forearm, whose
 //! impact is at 0.808 s; 0.95 s for the strike, whose hand bounces on its edges from 0.851 s to
@@ -59,4 +61,26 @@ fn forearm_collision_on_hertzian_aluminium() {
 #[test]
 fn strike_on_hertzian_aluminium() {
     converges("strike_aluminium_hertz.toml", 0.95);
+}
+
+#[test]
+fn rigid_metal_scenarios_flag_their_peaks_unresolved() {
+    for file in [
+        "strike_aluminium.toml",
+        "forearm_collision.toml",
+        "press_square_aluminium.toml",
+        "shock_load_drop.toml",
+    ] {
+        let path = format!("{}/../../scenarios/{file}", env!("CARGO_MANIFEST_DIR"));
+        let sc = load_scenario(path.as_ref()).expect("shipped scenario");
+        let r = run(&sc, &RunOptions::default()).expect("run");
+        for c in &r.contacts {
+            assert_eq!(c.material, "aluminium_rigid", "{file}");
+            assert!(
+                !c.metrics.peak_resolved,
+                "{file}: a rigid contact's {} N peak called resolved",
+                c.metrics.peak_force_n
+            );
+        }
+    }
 }
