@@ -9,6 +9,12 @@
 //!
 //! The same trace with the envelope held at 0.5 N after 2.8 s is a limit cycle — the
 //! threshold does not fire on a steady cycle.
+//!
+//! A contact that begins late — at 3.0 s, inside the fifth before the last (3.2 s onwards is the
+//! last fifth, 2.4 s the fifth before's start) — with a decaying ring is not growing: the fifth
+//! before holds mostly free flight, whose zero envelope any impact would exceed (the safety
+//! sweep's slow strikes, whose contact begins near the end of their 1.1 s run, read `growing`
+//! before this rule).
 
 use arm_sim::metrics::{ContactTrace, Verdict};
 use std::f64::consts::PI;
@@ -40,4 +46,23 @@ fn a_growing_cycle_is_growing() {
 fn a_steady_cycle_above_the_floor_is_not_growing() {
     let m = trace(|t| 0.5 * (2.0 * (t.min(2.8) - 2.8)).exp() + 1.0).metrics();
     assert_eq!(m.verdict, Verdict::LimitCycle);
+}
+
+#[test]
+fn a_contact_that_begins_late_is_not_growing() {
+    let dt = 1e-3;
+    let samples = (0..4000)
+        .map(|i| {
+            let t = (i + 1) as f64 * dt;
+            if t < 3.0 {
+                0.0
+            } else {
+                let a = 5.0 * (-(t - 3.0) / 1.0).exp();
+                10.0 + a * (2.0 * PI * 20.0 * t).sin()
+            }
+        })
+        .collect();
+    let m = ContactTrace::from_samples(dt, samples).metrics();
+    assert_ne!(m.verdict, Verdict::Growing, "{:?}", m.verdict);
+    assert_eq!(m.late_contact_losses, 0);
 }

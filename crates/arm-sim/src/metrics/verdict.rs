@@ -27,7 +27,8 @@ pub enum Verdict {
     Chatter,
     /// The oscillation grows: its envelope over the last fifth of the run (the median of its
     /// blocks' amplitudes) is more than [`GROWTH_RATIO`] times that of the fifth before, plus
-    /// the floor.
+    /// the floor. Judged only when the first contact came before that fifth before: a contact
+    /// that begins within the last two fifths has no earlier envelope to grow from.
     Growing,
     /// A non-finite force, one beyond [`max_force_n`], or a run that diverged.
     Diverged,
@@ -242,9 +243,12 @@ pub(crate) fn assess(f: &[f64], dt_s: f64, spans: &[Span], final_force_n: f64) -
         return out;
     }
     let fifth = n / 5;
+    let before_from = n.saturating_sub(2 * fifth);
     let a_last = envelope(&f[n - fifth..], block);
-    let a_before = envelope(&f[n.saturating_sub(2 * fifth)..n - fifth], block);
-    if a_last > GROWTH_RATIO * a_before + floor_n {
+    let a_before = envelope(&f[before_from..n - fifth], block);
+    // A contact that starts inside the fifth before (or later) compares its impact with the
+    // free flight before it: every new contact would read as growth.
+    if first.start <= before_from && a_last > GROWTH_RATIO * a_before + floor_n {
         out.verdict = Verdict::Growing;
         return out;
     }
