@@ -27,7 +27,8 @@ pub const PARTICIPATION_GAP_M: f64 = 1e-3;
 
 /// Default velocity regularisation of Coulomb friction, m/s: the friction force is
 /// `μ·F_n·s/√(s² + ε²)` at slip speed `s`, full Coulomb friction (within 0.5 %) above 10 mm/s.
-/// Small against the sliding speeds of a strike (0.1–1 m/s), large against f32 velocity noise.
+/// Small against the sliding speeds of a strike (0.1–1 m/s), large against the
+/// velocity noise of the solver.
 pub const FRICTION_REGULARISATION_M_S: f64 = 1e-3;
 
 /// One compliant contact this step: a registered surface against another collider.

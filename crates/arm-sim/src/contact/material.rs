@@ -365,7 +365,7 @@ impl Material {
         Ok(())
     }
 
-    /// Hands friction and restitution to rapier's collider (as `f32`), for a rigid surface whose
+    /// Hands friction and restitution to rapier's collider, for a rigid surface whose
     /// contacts rapier resolves. Harmless on a compliant surface, whose rapier contacts are off.
     pub fn apply_to_collider(&self, collider: &mut Collider) {
         collider.set_friction(self.friction);

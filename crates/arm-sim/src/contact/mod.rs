@@ -16,8 +16,7 @@
 //! Pairs with no compliant surface are rapier's as before; [`rigid_contact_force`] reads back
 //! the force of those contacts so hard strikes are reported in newtons too.
 //!
-//! Units: SI throughout, `f64` on the project side; rapier's `f32` is converted explicitly at the
-//! boundary.
+//! Units: SI throughout, in `f64` (the workspace uses rapier's `f64` build, `rapier3d-f64`).
 //!
 //! - [`material`](mod@material): [`Material`] and the named materials (aluminium, steel, nylon,
 //!   ABS, aluminium_rigid, rubber), their

@@ -94,8 +94,7 @@ impl ContactWorld {
         })
     }
 
-    /// Simulated time, s: the number of steps times their length (rapier's `f32` step, so
-    /// 1e-3 s steps add 1.0000000475e-3 s each).
+    /// Simulated time, s: the number of steps times their length.
     pub fn time_s(&self) -> f64 {
         self.time_s
     }
@@ -180,8 +179,7 @@ mod tests {
         }
         let mut world = ContactWorld::new([0.0, -9.81, 0.0], 1e-3).expect("valid");
         assert!(world.step().is_empty());
-        // Rapier's step is the f32 nearest 1 ms.
-        assert!((world.time_s() - 1e-3).abs() < 1e-9);
+        assert_eq!(world.time_s(), 1e-3);
     }
 
     #[test]

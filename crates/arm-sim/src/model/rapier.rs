@@ -17,15 +17,15 @@ impl ArmModel {
     ///
     /// - Every link becomes a rigid body with the mass, centre of mass and inertia tensor of its
     ///   [`LinkSpec`], set here rather than by `rapier3d-urdf`, which ignores the
-    ///   rotation of `<inertial><origin>` and diagonalises the tensor in f32 with a solver that
-    ///   mis-assigns the principal axes of small, nearly symmetric tensors. The base link's body
+    ///   rotation of `<inertial><origin>` and diagonalises the tensor with glam's closed-form solver
+    ///   (found with rapier's `f32` build), which mis-assigns the principal axes of small, nearly symmetric tensors. The base link's body
     ///   is fixed.
     /// - Every `<collision>` element becomes a collider, with rapier's default friction (0.5) and
     ///   restitution (0). A link's first collider carries the link's mass properties (so rapier
     ///   derives the body's from it without re-diagonalising); any further collider has density
     ///   0. Contacts between the arm's own links are off (the hubs overlap the tubes at the
     ///   joints); contacts with anything else are on. A collider a scenario adds to an arm body
-    ///   later should have density 0 too, and then rapier sums mass properties with its f32
+    ///   later should have density 0 too, and then rapier sums mass properties with its closed-form
     ///   solver again (see `link_mass_properties` in this file).
     /// - Joint limits become rapier joint limits. Joints have no motors, damping or friction: the
     ///   series elastic actuators supply every joint torque.
@@ -77,7 +77,7 @@ impl ArmModel {
                 // Carried by the link's first collider, in that collider's frame: rapier then
                 // builds the body's mass properties from it by a plain change of frame. Set as
                 // the body's "additional" mass properties instead, they would be summed with the
-                // colliders' zero masses, and rapier re-diagonalises every such sum with the f32
+                // colliders' zero masses, and rapier re-diagonalises every such sum with the closed-form
                 // solver described at `link_mass_properties`.
                 Some(first) => {
                     let to_collider = first.collider.position().inverse();
@@ -129,10 +129,11 @@ impl ArmModel {
     }
 }
 
-/// The mass properties of `spec` in rapier's f32 form, in the link frame.
+/// The mass properties of `spec` in rapier's form, in the link frame.
 ///
 /// The tensor is diagonalised here, in f64. `MassProperties::with_inertia_matrix` (which
-/// `rapier3d-urdf` uses) diagonalises with glam's f32 closed-form solver, whose eigenvector step
+/// `rapier3d-urdf` uses) diagonalises with glam's closed-form solver, whose eigenvector step (in `f32`, the build this
+/// was found with)
 /// gives up below an absolute threshold (a squared cross product under 1e-20): a tensor whose
 /// smallest principal moment is single and lies within about 1e-5 kg·m² of the other two (a
 /// small hub, say diag(5.25e-5, 5.25e-5, 4.5e-5)) comes back with its moments on the wrong

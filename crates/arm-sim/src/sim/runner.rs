@@ -66,7 +66,7 @@ const RUNAWAY_RAD_S: f64 = 100.0;
 /// ```
 pub struct Runner {
     world: ArmWorld,
-    /// The step asked for, s, and the one rapier takes (its `f32`), s.
+    /// The step asked for, s, and the one rapier takes, s (the same with rapier's `f64` build).
     dt_requested_s: f64,
     dt_s: f64,
     steps: u64,
@@ -136,7 +136,7 @@ impl Runner {
         &self.world
     }
 
-    /// The step rapier takes, s (the requested one rounded to `f32`).
+    /// The step rapier takes, s (the requested one: rapier's `f64` build keeps it exactly).
     pub fn dt_s(&self) -> f64 {
         self.dt_s
     }

@@ -18,13 +18,13 @@ const NONE: usize = usize::MAX;
 ///
 /// `M = Σ_links Jᵀ·diag(m, I_world)·J + armature`, `J` a link's body jacobian (its centre of
 /// mass's velocity and its angular velocity per generalised velocity). rapier keeps a factor of
-/// its own (`Multibody::inv_augmented_mass`), but in `f32`, from the start of its last sub-step
+/// its own (`Multibody::inv_augmented_mass`), but from the start of its last sub-step
 /// (one sub-step behind the present configuration), and of the *augmented* matrix, which adds
 /// each DOF's joint damping times the sub-step `h` and its implicit spring's stiffness times
 /// `h²` to the diagonal. Here damping and springs are forces like gravity, which the users learn
 /// from the last step ([`crate::coupling::OtherForces`]); the drive zeroes both on the DOFs it
 /// drives (rapier's default damping of 0.1 N·m·s/rad on the others would add 2.5e-5 kg·m² at
-/// `h` = 0.25 ms). Test: `rapier_inverse_mass`, the two agree to rapier's `f32` without damping.
+/// `h` = 0.25 ms). Test: `rapier_inverse_mass`, the two agree to round-off without damping.
 ///
 /// Vectors are in the *reduced* numbering: the multibody's DOFs in order, kinematic ones left
 /// out, as rapier's solver sees them ([`MultibodyInverseMass::reduced_index`]). Allocates

@@ -243,7 +243,7 @@ pub(super) fn drive_multibody(
 
 /// The stop rapier's limit on the DOF `axis_index` of `link`'s joint puts in this step's solve:
 /// rapier 0.36 (`unit_joint_limit_constraint`) enables a limit only while the coordinate at the
-/// start of the step is strictly past it, in its own `f32`, and then only lets it push back.
+/// start of the step is strictly past it, and then only lets it push back.
 fn limit_stop(link: &MultibodyLink, axis_index: usize) -> DofStop {
     let data = &link.joint().data;
     if !data
