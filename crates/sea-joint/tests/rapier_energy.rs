@@ -9,22 +9,26 @@
 //! Tolerances. The brief's limits are 0.5 % for the thesis spring (ω·dt ≈ 0.05 for the coupled
 //! mode of 0.05 kg·m² against 0.03 kg·m² on 45.65 N·m/rad) and 5 % for a spring 200× stiffer
 //! (ω·dt ≈ 0.7). The coupling is the trapezoidal rule solved on a model of the joint, exact for
-//! a lossless linear pair, so what is left is round-off and the model's error: rapier's angle is
-//! `f32`, so each step moves the spring's end by ~6e-8·|q| at random, a relative energy noise of
-//! ~1e-5 over 10⁴ steps. The model is the joint's own closed-form mechanics, so it has no
-//! integration error of its own (with velocity Verlet in the model the stiff drift was 9e-3,
-//! with Runge–Kutta 3.7e-5). Measured: 5.1e-6 (thesis spring), 4.0e-5 (200×), 1.1e-5 (two SEAs
-//! on one chain).
+//! a lossless linear pair, so what is left is round-off and the model's error. rapier's angle is
+//! `f64`: each step moves the spring's end by ~1e-16·|q| at random, a relative energy noise of
+//! ~2e-14 over 10⁴ steps, far below what is measured; the rest is the model's second-order miss
+//! of rapier's sub-stepped step (it grows as (ω·dt)²: ×190 from the thesis spring to the 200×
+//! one, against (0.7/0.05)² ≈ 196). The model is the joint's own closed-form mechanics, so it
+//! has no integration error of its own (with velocity Verlet in the model the stiff drift was
+//! 9e-3, with Runge–Kutta 3.7e-5). Measured: 1.0e-9 (thesis spring), 1.9e-7 (200×), 8.9e-9
+//! (200×, 2 s at 8 sub-steps), 1.8e-9 (two SEAs on one chain); with rapier's `f32` build, whose
+//! angles set the floor then, 5.1e-6, 4.0e-5 and 1.1e-5 (thesis, 200×, two SEAs).
 //! The tests assert the brief's limits and, to catch regressions, about ten times the measured
-//! drift (1e-4, 1e-3, 1e-4). The explicit coupling is checked to lose more than 5 % in 2 s, to
-//! show what the implicit one fixes. The two-mass period is checked to 1e-3 (the trapezoidal
-//! rule's phase error is (ω·dt)²/12 ≈ 2e-4; measured 7.6e-5).
+//! drift (1e-8, 2e-6, 1e-7, 2e-8). The explicit coupling is checked to lose more than 5 % in
+//! 2 s, to show what the implicit one fixes. The two-mass period is checked to 1e-3 (the
+//! trapezoidal rule's phase error is (ω·dt)²/12 ≈ 2e-4; measured 7.6e-5).
 //!
 //! With every loss on (the full thesis preset: friction with stiction, gearbox efficiency,
 //! voltage drive, sensors, controller on but `Command::Off`) a pendulum under gravity may only
 //! lose energy: link kinetic + gravity + SEA stored + winding magnetic energy, less the
 //! electrical energy the drive put in, never rises by more than the coupling's error at a
-//! stiction or band event — measured at 5e-9 J in one step on a 1 J swing. The test allows
+//! stiction or band event — measured at 1.4e-9 J in one step on a 1 J swing (5e-9 J with
+//! rapier's `f32` build), and never above the start over the run. The test allows
 //! 1e-5 J per step and 1e-4 J in all, and checks that the losses took at least half the swing.
 mod support;
 
@@ -146,7 +150,7 @@ fn thesis_spring_conserves_energy_within_half_percent() {
         run.max_drift
     );
     assert!(
-        run.max_drift < 1e-4,
+        run.max_drift < 1e-8,
         "regression bound, got {:.3e}",
         run.max_drift
     );
@@ -170,7 +174,7 @@ fn spring_200x_stiffer_stays_bounded() {
         run.max_drift
     );
     assert!(
-        run.max_drift < 1e-3,
+        run.max_drift < 2e-6,
         "regression bound, got {:.3e}",
         run.max_drift
     );
@@ -207,7 +211,7 @@ fn a_body_asking_for_more_substeps_sets_the_drives_count() {
         counted.max_drift, told_four.max_drift
     );
     assert_eq!(counted.counters, (0, 0));
-    assert!(counted.max_drift < 1e-4, "got {:.3e}", counted.max_drift);
+    assert!(counted.max_drift < 1e-7, "got {:.3e}", counted.max_drift);
     assert!(told_four.max_drift > 10.0 * counted.max_drift);
 }
 
@@ -311,7 +315,7 @@ fn two_seas_on_one_chain_conserve_energy() {
     println!("two SEAs on a chain, 5 s: max |drift| {max_drift:.3e}, peak speed {max_speed:.3}");
     assert!(max_speed > 0.5);
     assert!(max_drift < 5e-3, "brief: 0.5 %, got {max_drift:.3e}");
-    assert!(max_drift < 1e-4, "regression bound, got {max_drift:.3e}");
+    assert!(max_drift < 2e-8, "regression bound, got {max_drift:.3e}");
 }
 
 #[test]

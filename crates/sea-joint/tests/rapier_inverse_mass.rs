@@ -4,10 +4,12 @@
 //! A chain of four links on revolute joints about different axes, one of them kinematic, the
 //! others with armatures, in a generic pose, damping and springs off, at rest without
 //! gravity: after one step (which leaves the pose as it was) rapier's factor
-//! `Multibody::inv_augmented_mass` is of the same matrix, so `M⁻¹` from both must agree to
-//! rapier's `f32` (measured: 6.0e-7 of the largest entry), DOF for DOF in the reduced numbering,
-//! the kinematic DOF left out. With rapier's default joint damping on, its factor is of the
-//! augmented matrix (`h·d` on the diagonal) and differs by more (measured: 1.4e-3).
+//! `Multibody::inv_augmented_mass` is of the same matrix, so `M⁻¹` from both must agree to the
+//! round-off of two `f64` factorisations of a 3×3 matrix, DOF for DOF in the reduced numbering,
+//! the kinematic DOF left out: measured 1.6e-15 of the largest entry (6.0e-7 with rapier's `f32`
+//! build); allowed 2e-14, about ten times that. With rapier's default joint damping on, its
+//! factor is of the augmented matrix (`h·d` on the diagonal) and differs by more (measured:
+//! 1.4e-3; checked above 1e-5).
 //!
 //! After rapier's steps the configuration the multibody holds is the present one: loading before
 //! and after `Multibody::forward_kinematics` gives the same bits. That is what lets a user that
@@ -129,7 +131,7 @@ fn matches_rapiers_factor_without_damping() {
     let (ours, theirs) = both(mb, &world);
     let (diff, scale) = largest_difference(&ours, &theirs);
     println!("undamped: largest difference {diff:.3e} of {scale:.3e}");
-    assert!(diff < 1e-5 * scale, "{diff:.3e} of {scale:.3e}");
+    assert!(diff < 2e-14 * scale, "{diff:.3e} of {scale:.3e}");
     // A wrong-sized vector is refused.
     assert!(!inverse.solve(&mut [1.0; 4]));
 }

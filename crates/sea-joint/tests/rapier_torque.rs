@@ -8,11 +8,15 @@
 //! axis gets its torque along the right world direction, and one drive serving two separate
 //! multibodies puts each joint's torque on its own link.
 //!
-//! Tolerances. rapier integrates in `f32`: a velocity of ~10 rad/s carries ~1e-6 rad/s of
-//! round-off per step, i.e. ~1e-3 rad/s² in `Δω/dt`, ~5e-5 N·m on a 0.05 kg·m² link; the
-//! comparison allows 2e-4 N·m plus 1e-4 of the torque. The angular momentum of the free pair is
-//! zero up to the same round-off accumulated over the run: 1e-4 of the largest `J·ω` of one
-//! link.
+//! Tolerances. rapier integrates in `f64`: a velocity of ~10 rad/s carries ~2e-15 rad/s of
+//! round-off per step, i.e. ~2e-12 rad/s² in `Δω/dt`, ~1e-13 N·m on a 0.05 kg·m² link; the
+//! comparison allows 5e-13 N·m plus 2e-13 of the torque (measured: 8.9e-14 N·m at most, at
+//! torques up to 1.4 N·m). The torque on a tilted axis is along it to a few round-offs of the
+//! sum: 1e-14 of `1 + |τ|` (measured 1.3e-16), and the spin it makes is off the axis by at most
+//! 1e-13 of its size (measured 3e-32). The angular momentum of the free pair is zero up to the
+//! same round-off accumulated over the run's 500 steps (500·ε = 1.1e-13): 2e-13 of the largest
+//! `J·ω` of one link (measured 4.4e-15). With rapier's `f32` build these were 2e-4 N·m plus
+//! 1e-4 of the torque, 1e-5, 1e-4 and 1e-4.
 mod support;
 
 use rapier3d::dynamics::{MassProperties, RevoluteJointBuilder, RigidBodyBuilder};
@@ -61,7 +65,7 @@ fn link_acceleration_equals_torque_over_inertia() {
         let from_motion = j * (w1 - w0) / 1e-3;
         let err = (from_motion - torque).abs();
         assert!(
-            err <= 2e-4 + 1e-4 * torque.abs(),
+            err <= 5e-13 + 2e-13 * torque.abs(),
             "J·Δω/dt = {from_motion}, applied {torque}"
         );
         worst = worst.max(err);
@@ -138,7 +142,7 @@ fn reaction_on_a_free_parent_conserves_angular_momentum() {
     println!("free parent: peak link momentum {peak:.3e}, worst total {worst:.2e} N·m·s");
     assert!(peak > 0.01, "the SEA must move the pair: {peak}");
     assert!(
-        worst <= 1e-4 * peak,
+        worst <= 2e-13 * peak,
         "total angular momentum {worst} vs {peak}"
     );
 }
@@ -192,17 +196,17 @@ fn torque_follows_a_tilted_axis() {
         let torque = drive.attachment(id).expect("attached").torque_nm();
         let along = user.dot(world_axis);
         let across = (user - world_axis * user.dot(world_axis)).length();
-        assert!((along - torque).abs() <= 1e-5 * (1.0 + torque.abs()));
-        assert!(across <= 1e-5 * (1.0 + torque.abs()));
+        assert!((along - torque).abs() <= 1e-14 * (1.0 + torque.abs()));
+        assert!(across <= 1e-14 * (1.0 + torque.abs()));
         world.step();
         let w1 = velocity(&world, joint);
         let err = (j * (w1 - w0) / 1e-3 - torque).abs();
-        assert!(err <= 2e-4 + 1e-4 * torque.abs(), "err {err}");
+        assert!(err <= 5e-13 + 2e-13 * torque.abs(), "err {err}");
     }
     let spin = world.bodies[link].angvel();
     let off_axis = (spin - world_axis * spin.dot(world_axis)).length();
     assert!(spin.dot(world_axis) > 1.0, "spin {spin:?}");
-    assert!(off_axis < 1e-4 * spin.length(), "spin {spin:?}");
+    assert!(off_axis < 1e-13 * spin.length(), "spin {spin:?}");
 }
 
 #[test]
@@ -246,7 +250,7 @@ fn one_drive_serves_separate_multibodies() {
         for (r, w0) in rigs.iter().zip(before) {
             let torque = drive.attachment(r.1).expect("attached").torque_nm();
             let err = (r.2 * (velocity(&world, r.0) - w0) / 1e-3 - torque).abs();
-            assert!(err <= 2e-4 + 1e-4 * torque.abs(), "{err}");
+            assert!(err <= 5e-13 + 2e-13 * torque.abs(), "{err}");
         }
     }
     for r in &rigs {

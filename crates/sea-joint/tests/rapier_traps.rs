@@ -1,10 +1,13 @@
 //! The rapier behaviours an SEA drive must undo or respect, each shown and then shown handled.
 //!
 //! 1. Every free angular multibody DOF gets a default damping of 0.1 N·m·s/rad: a free
-//!    0.05 kg·m² link loses velocity as `exp(−0.1·t/0.05)` (e⁻² after 1 s, to the 1e-3 of the
-//!    implicit sub-step rule, `(1 + d·h/J)^(−4000)` vs `exp(−2)`, differing by 5e-7). After
-//!    `SeaDrive::attach` the damping, any rapier motor and spring on the DOF are gone, and a link
-//!    with no SEA torque keeps its speed to `f32` round-off over 1 s: 1e-5 rad/s.
+//!    0.05 kg·m² link loses velocity as `exp(−0.1·t/0.05)` (e⁻² after 1 s, to the 1e-3 rad/s of
+//!    the implicit sub-step rule, `(1 + d·h/J)^(−4000)` vs `exp(−2)`, differing by 6.8e-5 rad/s;
+//!    measured 6e-5). After `SeaDrive::attach` the damping, any rapier motor and spring on the
+//!    DOF are gone, and a link with no SEA torque keeps its speed to `f64` round-off over 1 s:
+//!    1e-14 rad/s (measured: exactly, nothing changes it), and its angle, 4000 sub-steps of
+//!    2.5e-4 rad summed, to 1e-12 rad (4000·ε = 8.9e-13; measured 8.2e-14). With rapier's `f32`
+//!    build these were 1e-5 rad/s and 1e-4 rad.
 //! 2. A fixed base is a free 6-DOF root until forward kinematics first runs (7 DOFs instead of
 //!    1). `attach` and `SingleLinkRig` settle it; the base then stays exactly where it was under
 //!    gravity (compared bit for bit) and the DOF layout never moves.
@@ -12,7 +15,8 @@
 //!    that one step and counts it, instead of failing.
 //! 4. User torques persist in rapier: the drive takes back the torque it added last step before
 //!    adding the new one, so its torque never accumulates and others' torques (contact forces,
-//!    the user's) on the same bodies stay (f32 sums: 1e-5 N·m).
+//!    the user's) on the same bodies stay (`f64` sums: 1e-14 N·m on 7 N·m, measured exact; 1e-5
+//!    N·m with rapier's `f32` build).
 //! 5. Bad input is an error naming the joint, never a panic.
 mod support;
 
@@ -103,8 +107,8 @@ fn attach_clears_damping_motor_and_spring_and_a_free_link_keeps_its_velocity() {
     }
     let w = rig.velocity_rad_s();
     println!("drive attached, no SEA torque, 1 s: ω = {w:.7} rad/s");
-    assert!((w - 1.0).abs() < 1e-5, "ω = {w}");
-    assert!((rig.angle_rad() - 1.0).abs() < 1e-4);
+    assert!((w - 1.0).abs() < 1e-14, "ω = {w}");
+    assert!((rig.angle_rad() - 1.0).abs() < 1e-12);
 }
 
 #[test]
@@ -257,7 +261,7 @@ fn the_drive_takes_back_only_its_own_torque() {
     // step's added.
     let user = w.bodies[rig.link].user_torque();
     assert!(
-        (user.z - (7.0 + torque)).abs() < 1e-5,
+        (user.z - (7.0 + torque)).abs() < 1e-14,
         "{user:?} vs 7 + {torque}"
     );
     assert_eq!((user.x, user.y), (0.0, 0.0));
