@@ -7,8 +7,9 @@
 //! height at each 1 µs step with the two crossings interpolated linearly (the gap is nearly
 //! linear in time there, the force being zero at the crossing). The errors: the interpolation,
 //! of order `(dt/t)²` = 1e-4; the step scheme's energy error, of order `(π·dt/t)²` = 1e-3, which
-//! changes the duration by less; f32 heights, 2e-9 m at 0.5 m/s: 4e-9 s, 4e-5 of `t`. So a few
-//! 1e-3 at most; 2 % is the brief's bound, and a wrong law (linear, or a wrong radius: the
+//! changes the duration by less; `f64` heights (rapier's `Real`), 4e-18 m at 0.5 m/s: 9e-18 s,
+//! 1e-13 of `t`. So a few 1e-3 at most (measured: −0.006 % free, +0.010 % on the link); 2 % is
+//! the brief's bound, and a wrong law (linear, or a wrong radius: the
 //! duration scales as `R^(-1/5)`, so a factor of 2 in `R` moves it 13 %) is well outside it.
 
 mod hertz;

@@ -12,10 +12,10 @@
 //!   flat: low by at most about `(π·dt/t)²/8` = 1.3e-4;
 //! - the step scheme: symplectic Euler (free body) and the implicit midpoint (link) err on the
 //!   energy by order `(ω·dt)²` with `ω ≈ π/t`: 1e-3, which moves `δ_max` by less;
-//! - f32 poses: the ball is within 20 mm of the origin, where f32 resolves 2e-9 m, against
-//!   `δ_max` = 16 µm: 1e-4 on the depth, 1.5e-4 on the force.
+//! - `f64` poses (rapier's `Real`): the ball is within 20 mm of the origin, where `f64` resolves
+//!   4e-18 m, against `δ_max` = 16 µm: 3e-13 on the depth, 4e-13 on the force.
 //!
-//! So the peak should be good to a few 1e-3; 2 % leaves room without hiding a wrong law (the
+//! So the peak should be good to a few 1e-3 (measured: +0.008 % free, −0.022 % on the link); 2 % leaves room without hiding a wrong law (the
 //! lumped law's `1/N_eff` share, a wrong radius or modulus, are all tens of per cent away).
 
 mod hertz;

@@ -12,11 +12,12 @@
 //!   0.5, 1 and 1.4, for 2 s (160 to 450 periods). The energy `½·m_eff·v² + ½·k·δ̂² − F·δ̂`, with
 //!   `δ̂` the depth in the coordinate rapier's sub-steps are trapezoidal in (half a sub-step back
 //!   at the present velocity), must stay within 0.1 % of the oscillation's energy (its largest
-//!   kinetic energy). The rule conserves it exactly; what is left is f32 round-off in rapier's
-//!   poses and velocities and the pendulum's arc turning the normal (measured: 0.0093 %,
-//!   0.038 %, 0.017 %, with the multibody's `f64` inverse mass at the present configuration,
-//!   `sea_joint::rapier::MultibodyInverseMass`; 0.021 %, 0.050 %, 0.050 % with rapier's `f32`
-//!   factor from the start of the last sub-step). The reference is taken after three steps: the link's mass
+//!   kinetic energy). The rule conserves it exactly; what is left is the pendulum's arc turning
+//!   the normal (rapier's `f64` round-off in poses and velocities is ~1e-13 of it): measured
+//!   0.0024 %, 0.020 %, 0.032 % with rapier's `f64` build and the multibody's inverse mass at
+//!   the present configuration, `sea_joint::rapier::MultibodyInverseMass`. With rapier's `f32`
+//!   build they were 0.0093 %, 0.038 %, 0.017 % (and 0.021 %, 0.050 %, 0.050 % with rapier's
+//!   `f32` factor from the start of the last sub-step), so round-off never set the 0.1 %. The reference is taken after three steps: the link's mass
 //!   properties are computed at rapier's first step, so that step's force is at the explicit
 //!   midpoint, and the velocity change the press causes is learnt from the step before, so the
 //!   next takes the press a step late. That start-up kick changes the amplitude (by up to 19 %
@@ -28,7 +29,7 @@
 //!   the oscillation's energy balance by 110 %, 457 % and 121 % at the same `ω·dt`.
 //! - **Impact** (`link_impact_peak_force`): the ball swings into the pad at 0.5 m/s, `ω·dt` =
 //!   0.25 (12 steps per contact); the largest step force is within 5 % of the undamped peak
-//!   `v·√(k·m_eff)` (the sampled half-sine is low by at most `1 − cos(π/24)` = 0.9 %; first
+//!   `v·√(k·m_eff)` (measured +1.57 %; the sampled half-sine is low by at most `1 − cos(π/24)` = 0.9 %; first
 //!   touch and lift-off inside a step cost an energy error of order `(ω·dt)²`, 6 %, in either
 //!   direction, which moves the peak by half as much). An impact is not asked to conserve
 //!   energy at large `ω·dt`: touch-down and lift-off fall inside steps.

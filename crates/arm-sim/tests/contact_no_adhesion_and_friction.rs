@@ -5,8 +5,9 @@
 //!    law is clearly adhesive (a ball pulled out of the pad at 1 m/s with `α = 1 s/m`: the
 //!    unclamped law gives −50 N at 1 mm) and on a driven separation (a ball resting in a heavily
 //!    damped pad, `α = 10 s/m`, pulled off by 10·m·g). The clamp is exact (`max(0, ·)`), so the
-//!    bound is exact too: no sample below 0 N, and a ball pulled out keeps its velocity to f32
-//!    rounding (1e-6 m/s) because nothing pulls it back. A free bounce would not test this:
+//!    bound is exact too: no sample below 0 N, and a ball pulled out keeps its velocity to
+//!    rapier's `f64` rounding (2e-15 m/s, a few ε of 1 m/s; measured: exactly) because nothing
+//!    pulls it back (1e-6 m/s with rapier's `f32` build). A free bounce would not test this:
 //!    Hunt–Crossley's exit speed only approaches `2/(3α)` from above, so its force never reaches
 //!    zero before separation.
 //! 2. Friction: a 1 kg block sliding at 1 m/s on a pad with `μ = 0.5` decelerates at `μ·g` =
@@ -16,8 +17,8 @@
 //!    its static penetration, level, and rocks once the friction torque (`μ·m·g·h`, h = 50 mm
 //!    below the centre of mass) suddenly loads its front edge; the rocking decays under the
 //!    pad's damping and leaves `v_y` of order 1e-3 m/s against `g·T` ≈ 1.4 m/s. So the error
-//!    should be a few tenths of a percent at most; 2 % leaves room for a window that cuts a
-//!    rocking cycle.
+//!    should be a few tenths of a percent at most (measured: ratio 0.99994); 2 % leaves room for
+//!    a window that cuts a rocking cycle.
 
 use arm_sim::contact::{ContactWorld, Material, MaterialKind};
 use rapier3d::prelude::{ColliderBuilder, ColliderHandle, RigidBodyBuilder, Vector};
@@ -85,7 +86,7 @@ fn no_adhesive_force_when_pulled_out_fast() {
             );
         }
         let v = world.bodies[ball].linvel().y;
-        assert!((v - speed).abs() < 1e-6, "pulled back: v = {v} m/s");
+        assert!((v - speed).abs() < 2e-15, "pulled back: v = {v} m/s");
     }
     println!(
         "{contact_steps} steps in contact, unclamped law down to {most_adhesive_law:.2} N, \

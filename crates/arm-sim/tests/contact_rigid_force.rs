@@ -7,8 +7,10 @@
 //! Tolerance: at rest the box's momentum does not change, so over each step the contact impulse
 //! equals `m·g·dt` exactly; what remains is the solver's residual motion (rapier's soft contact
 //! settles the penetration to its allowed error and then holds it, velocities of order 1e-4 m/s
-//! change the impulse by `m·Δv`, 1e-4 of `m·g·dt` at 1/60 s) and f32 rounding (1e-7). Averaging
-//! over the last 0.1 s removes any step-to-step jitter; 1 % is ample and the brief's bound.
+//! change the impulse by `m·Δv`, 1e-4 of `m·g·dt` at 1/60 s) and rapier's `f64` rounding
+//! (1e-16, negligible). Averaging over the last 0.1 s removes any step-to-step jitter; 1 % is
+//! ample and the brief's bound. Measured: +4.1e-8 at 1/60 s, +2.8e-7 at 1 ms (mean and worst
+//! single step alike).
 
 use arm_sim::contact::{ContactWorld, Material};
 use rapier3d::prelude::{ColliderBuilder, RigidBodyBuilder, Vector};

@@ -1,5 +1,6 @@
 //! A 2 kg box resting on a compliant pad (linear, `n = 1`, `k = 1e5 N/m`) under gravity settles
-//! at the penetration `δ = m·g/k = 1.962e-4 m`, within 1 %; rapier's rigid contact takes no part.
+//! at the penetration `δ = m·g/k = 1.962e-4 m`, to 1e-13 of it (the brief asks 1 %); rapier's
+//! rigid contact takes no part.
 //!
 //! Tolerance: at rest the Hunt–Crossley damping vanishes (`δ̇ = 0`, taken from the box's
 //! displacement over the step, which is exactly zero at rest; rapier's own velocity would read
@@ -9,10 +10,13 @@
 //! - the residual oscillation: with `α = 10 s/m` the equilibrium acts as a dashpot
 //!   `(3/2)·α·m·g = 294 N·s/m`, damping ratio 0.33 at `ω = √(k/m) = 224 rad/s`; after 1 s it has
 //!   decayed by `e^(−ζ·ω·t) ≈ e^(−73)`;
-//! - f32 rounding: body positions near 0.05 m resolve to 4e-9 m, 2e-5 of `δ`; parry's
-//!   box–box clipping is exact up to that rounding.
+//! - `f64` rounding (rapier's `Real`): body positions near 0.05 m resolve to 1.1e-17 m, 5.6e-14
+//!   of `δ` (the depth is a difference of such positions); parry's box–box clipping is exact up
+//!   to that rounding.
 //!
-//! So the error should be of order 1e-4; the 1 % bound has two orders of magnitude to spare.
+//! So the error should be of order 1e-13 at most; the test allows 1e-13, about twice the
+//! rounding (measured: −1.8e-15 from parry's penetration, +5.3e-15 from the body's height).
+//! With rapier's `f32` build the rounding was 2e-5 of `δ` and the bound the brief's 1 %.
 //! The box is dropped from first touch (`δ = 0`, at rest) and the last 0.1 s are averaged.
 
 use arm_sim::contact::{ContactWorld, Material, MaterialKind};
@@ -80,8 +84,8 @@ fn box_on_pad_settles_at_mg_over_k() {
         rel(from_pose),
         MASS_KG * G_M_S2
     );
-    assert!(rel(from_sample).abs() < 0.01, "penetration {from_sample}");
-    assert!(rel(from_pose).abs() < 0.01, "pose {from_pose}");
+    assert!(rel(from_sample).abs() < 1e-13, "penetration {from_sample}");
+    assert!(rel(from_pose).abs() < 1e-13, "pose {from_pose}");
 
     // Level: the four bottom corners share the load, so the box does not tip.
     let tilt = world.bodies[box_body].rotation().to_scaled_axis().length();

@@ -11,9 +11,10 @@
 //! Tolerances:
 //! - f64 kinematics: the URDF's numbers are exact and the rotations are identities at the zero
 //!   pose, so 1e-12 (a few ulps of 1 m).
-//! - rapier: poses are f32 (ε = 1.19e-7) and composed a handful of times (base pose, parent body
-//!   pose, joint frame, `from_rotation_arc`): a unit axis errs by a few ε, a position by a few ε of
-//!   the base's 1.2 m offset plus the 0.58 m reach; allowed 1e-5 for both (≈ 80ε).
+//! - rapier: poses are `f64` (ε = 2.2e-16) and composed a handful of times (base pose, parent
+//!   body pose, joint frame, `from_rotation_arc`): a unit axis errs by a few ε, a position by a
+//!   few ε of the base's 1.2 m offset plus the 0.58 m reach; allowed 2e-14 for both (≈ 90ε;
+//!   measured 1.9e-15 at most). With rapier's `f32` build (ε = 1.19e-7) this was 1e-5.
 
 use arm_sim::model::ArmModel;
 use rapier3d::prelude::*;
@@ -35,7 +36,8 @@ const DESIGN_ORIGINS: [[f64; 3]; 6] = [
     [0.58, 0.0, 0.0],
     [0.58, 0.0, 0.0],
 ];
-const F32_TOL: f64 = 1e-5;
+/// rapier's pose round-off allowed, m and unit-vector components (header).
+const RAPIER_TOL: f64 = 2e-14;
 
 fn arm() -> ArmModel {
     ArmModel::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/cog_arm.urdf"))
@@ -132,11 +134,11 @@ fn rapier_axes_match_the_design() {
             let o = DESIGN_ORIGINS[k];
             let want_origin = v64(base * Vector::new(o[0], o[1], o[2]));
             assert!(
-                close(axis, want_axis, F32_TOL),
+                close(axis, want_axis, RAPIER_TOL),
                 "{name}: rapier axis {axis:?}, designed {want_axis:?}"
             );
             assert!(
-                close(origin, want_origin, F32_TOL),
+                close(origin, want_origin, RAPIER_TOL),
                 "{name}: rapier origin {origin:?}, designed {want_origin:?}"
             );
         }
@@ -187,7 +189,7 @@ fn a_positive_rapier_coordinate_turns_the_child_as_the_model_does() {
             let got = link.local_to_world();
             let (rot, pos) = want[i];
             assert!(
-                close(v64(got.translation), pos, F32_TOL),
+                close(v64(got.translation), pos, RAPIER_TOL),
                 "{} = {angle}: {name} at {:?} in rapier, {pos:?} in the model",
                 spec.name,
                 got.translation
@@ -196,7 +198,7 @@ fn a_positive_rapier_coordinate_turns_the_child_as_the_model_does() {
                 let col = v64(got.rotation * unit);
                 let want_col = rot.map(|row| row[c]);
                 assert!(
-                    close(col, want_col, F32_TOL),
+                    close(col, want_col, RAPIER_TOL),
                     "{} = {angle}: {name} axis {c} is {col:?} in rapier, {want_col:?} in the model",
                     spec.name
                 );

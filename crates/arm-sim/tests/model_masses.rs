@@ -3,15 +3,20 @@
 //! URDF's `<inertial>` values. Also with an `<inertial>` frame that is rotated, which
 //! `rapier3d-urdf` on its own would get wrong (it drops the rotation).
 //!
-//! Tolerances, from f32 round-off (rapier's `Real` is f32, machine epsilon ε = 1.19e-7):
-//! - mass: rounded to f32 (½ε), inverted to `inv_mass` (½ε) and inverted back by `mass()` (½ε):
-//!   at most 1.5ε relative; allowed 4ε.
-//! - centre of mass: each component rounded once (½ε relative); allowed 2ε of the link's largest
-//!   COM component, plus 1e-12 m for components that are 0.
-//! - inertia tensor: rounded to f32, diagonalised in f32 (`MassProperties::with_inertia_matrix`),
-//!   each principal moment inverted and inverted back, then rebuilt as `R·diag·Rᵀ` from the f32
-//!   principal frame (a quaternion): each step errs by a few ε of the largest moment, so allowed
-//!   32ε × the tensor's largest entry, per entry.
+//! Tolerances, from `f64` round-off (rapier's `Real` is `f64`, machine epsilon ε = 2.2e-16, the
+//! URDF's numbers parsed to `f64` as well, so nothing is rounded on the way in):
+//! - mass: inverted to `inv_mass` (½ε) and inverted back by `mass()` (½ε): at most ε relative;
+//!   allowed 2ε (measured: exact). The total, a sum of seven such masses, is allowed 4ε
+//!   (measured: exact).
+//! - centre of mass: copied, not computed; allowed ε of the link's largest COM component
+//!   (measured: exact).
+//! - inertia tensor: diagonalised (`MassProperties::with_inertia_matrix`), each principal moment
+//!   inverted and inverted back, then rebuilt as `R·diag·Rᵀ` from the principal frame (a
+//!   quaternion): each step errs by a few ε of the largest moment, so allowed 32ε × the tensor's
+//!   largest entry, per entry (measured: 1.06ε).
+//!
+//! With rapier's `f32` build the mass and the COM were also rounded to `f32` on the way in and
+//! the bounds were these multiples of `f32`'s ε (1.19e-7), the COM's plus 1e-12 m.
 //!
 //! The URDF side is read with `urdf-rs` directly (not through the model), so the check is against
 //! the file, not against the loader's own copy.
@@ -20,7 +25,8 @@ use arm_sim::model::ArmModel;
 use rapier3d::prelude::*;
 use std::path::{Path, PathBuf};
 
-const EPS_F32: f64 = f64::EPSILON;
+/// Machine epsilon of rapier's `Real` (`f64`).
+const EPS: f64 = f64::EPSILON;
 
 fn cog_arm() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/cog_arm.urdf")
@@ -94,7 +100,7 @@ fn check(urdf: &Path) {
         let m_rapier = mp.mass();
         rapier_total += m_rapier;
         assert!(
-            (m_rapier - m).abs() <= 4.0 * EPS_F32 * m,
+            (m_rapier - m).abs() <= 2.0 * EPS * m,
             "{name}: mass {m_rapier} in rapier vs {m} in the URDF"
         );
 
@@ -104,7 +110,7 @@ fn check(urdf: &Path) {
         for (k, (got, want)) in [c.x, c.y, c.z].iter().zip(com).enumerate() {
             let err = ((*got) - want).abs();
             assert!(
-                err <= 2.0 * EPS_F32 * com_scale + 1e-12,
+                err <= EPS * com_scale,
                 "{name}: COM[{k}] {got} in rapier vs {want} in the URDF"
             );
         }
@@ -117,17 +123,17 @@ fn check(urdf: &Path) {
             for (c, w) in row.iter().enumerate() {
                 let g = cols[c][r];
                 assert!(
-                    (g - w).abs() <= 32.0 * EPS_F32 * scale,
+                    (g - w).abs() <= 32.0 * EPS * scale,
                     "{name}: inertia[{r}][{c}] {g:e} in rapier vs {w:e} in the URDF \
                      (err {:e}, allowed {:e})",
                     (g - w).abs(),
-                    32.0 * EPS_F32 * scale
+                    32.0 * EPS * scale
                 );
             }
         }
     }
     assert!(
-        (rapier_total - file_total).abs() <= 4.0 * EPS_F32 * file_total,
+        (rapier_total - file_total).abs() <= 4.0 * EPS * file_total,
         "total mass in rapier {rapier_total} vs {file_total} in the URDF"
     );
 }

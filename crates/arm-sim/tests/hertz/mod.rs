@@ -15,7 +15,8 @@ use rapier3d::math::Vector;
 pub const BALL_M: f64 = 0.01;
 /// Ball mass, kg (a test mass at the ball's centre, not a solid ball's).
 pub const MASS_KG: f64 = 0.05;
-/// Pendulum radius to the ball's centre, m: short, so the ball's pose stays small in f32.
+/// Pendulum radius to the ball's centre, m: short, so the ball stays near the origin, where
+/// rapier's `f64` poses resolve finest.
 pub const ARM_M: f64 = 0.05;
 /// The ball's own moment of inertia about its centre, kg·m².
 pub const BALL_INERTIA: f64 = 1e-8;
