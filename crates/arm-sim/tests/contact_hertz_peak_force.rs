@@ -15,8 +15,9 @@
 //! - `f64` poses (rapier's `Real`): the ball is within 20 mm of the origin, where `f64` resolves
 //!   4e-18 m, against `δ_max` = 16 µm: 3e-13 on the depth, 4e-13 on the force.
 //!
-//! So the peak should be good to a few 1e-3 (measured: +0.008 % free, −0.022 % on the link); 2 % leaves room without hiding a wrong law (the
-//! lumped law's `1/N_eff` share, a wrong radius or modulus, are all tens of per cent away).
+//! So the peak should be good to a few 1e-3 (measured: +0.008 % free, −0.022 % on the link);
+//! 2 % leaves room without hiding a wrong law (the lumped law's `1/N_eff` share, a wrong radius
+//! or modulus, are all tens of per cent away).
 
 mod hertz;
 

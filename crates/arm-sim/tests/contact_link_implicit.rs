@@ -1,6 +1,6 @@
-//! A compliant contact on a multibody link stays energy-consistent when the step does not
-//! resolve it. A ball on a one-link pendulum (no gravity, rapier's damping off) against an
-//! undamped, frictionless linear pad, at 1 ms steps with rapier's four sub-steps; the contact's
+//! A compliant contact on a multibody link stays energy-consistent when the step does not resolve
+//! it. A ball on a one-link pendulum (no gravity, rapier's damping off) against an undamped,
+//! frictionless linear pad, at 1 ms steps with rapier's four sub-steps; the contact's
 //! `ω = √(k/m_eff)`, `m_eff = I/R²` at the ball, is set by the pad's stiffness.
 //!
 //! Link contacts are held forces (rapier holds them over its sub-steps), taken by the implicit
@@ -8,30 +8,30 @@
 //! linear spring at any `ω·dt` while the contact holds.
 //!
 //! - **Sustained contact** (`held_contact_keeps_its_energy`): a constant torque presses the ball
-//!   1 mm into the pad and it oscillates ±0.5 mm about that without lifting off, at `ω·dt` =
-//!   0.5, 1 and 1.4, for 2 s (160 to 450 periods). The energy `½·m_eff·v² + ½·k·δ̂² − F·δ̂`, with
-//!   `δ̂` the depth in the coordinate rapier's sub-steps are trapezoidal in (half a sub-step back
-//!   at the present velocity), must stay within 0.1 % of the oscillation's energy (its largest
-//!   kinetic energy). The rule conserves it exactly; what is left is the pendulum's arc turning
-//!   the normal (rapier's `f64` round-off in poses and velocities is ~1e-13 of it): measured
-//!   0.0024 %, 0.020 %, 0.032 % with rapier's `f64` build and the multibody's inverse mass at
-//!   the present configuration, `sea_joint::rapier::MultibodyInverseMass`. With rapier's `f32`
-//!   build they were 0.0093 %, 0.038 %, 0.017 % (and 0.021 %, 0.050 %, 0.050 % with rapier's
-//!   `f32` factor from the start of the last sub-step), so round-off never set the 0.1 %. The reference is taken after three steps: the link's mass
-//!   properties are computed at rapier's first step, so that step's force is at the explicit
-//!   midpoint, and the velocity change the press causes is learnt from the step before, so the
-//!   next takes the press a step late. That start-up kick changes the amplitude (by up to 19 %
-//!   here, 34 % at `ω·dt` = 1.6 and 70 % at 1.8, where the ball still holds; the pair's own
-//!   force has no such limit). With the mass properties computed before the first step, that
-//!   step would be coupled but blind to the press, at the oscillation's full speed: the kick
-//!   then doubles the energy at `ω·dt` = 1 and lifts the ball at 1.4. The
-//!   explicit midpoint this replaced (the depth the present rate alone reaches by mid-step) lost
-//!   the oscillation's energy balance by 110 %, 457 % and 121 % at the same `ω·dt`.
-//! - **Impact** (`link_impact_peak_force`): the ball swings into the pad at 0.5 m/s, `ω·dt` =
-//!   0.25 (12 steps per contact); the largest step force is within 5 % of the undamped peak
-//!   `v·√(k·m_eff)` (measured +1.57 %; the sampled half-sine is low by at most `1 − cos(π/24)` = 0.9 %; first
-//!   touch and lift-off inside a step cost an energy error of order `(ω·dt)²`, 6 %, in either
-//!   direction, which moves the peak by half as much). An impact is not asked to conserve
+//!   1 mm into the pad and it oscillates ±0.5 mm about that without lifting off, at `ω·dt` = 0.5, 1
+//!   and 1.4, for 2 s (160 to 450 periods). The energy `½·m_eff·v² + ½·k·δ̂² − F·δ̂`, with `δ̂` the
+//!   depth in the coordinate rapier's sub-steps are trapezoidal in (half a sub-step back at the
+//!   present velocity), must stay within 0.1 % of the oscillation's energy (its largest kinetic
+//!   energy). The rule conserves it exactly; what is left is the pendulum's arc turning the normal
+//!   (rapier's `f64` round-off in poses and velocities, ~1e-13 relative, is far below it): measured
+//!   0.0024 %, 0.020 %, 0.032 % with rapier's `f64` build and the multibody's inverse mass at the
+//!   present configuration, `sea_joint::rapier::MultibodyInverseMass`. With rapier's `f32` build
+//!   they were 0.0093 %, 0.038 %, 0.017 % (and 0.021 %, 0.050 %, 0.050 % with rapier's `f32` factor
+//!   from the start of the last sub-step), so round-off never set the 0.1 %. The reference is taken
+//!   after three steps: the link's mass properties are computed at rapier's first step, so that
+//!   step's force is at the explicit midpoint, and the velocity change the press causes is learnt
+//!   from the step before, so the next takes the press a step late. That start-up kick changes the
+//!   amplitude (by up to 19 % here, 34 % at `ω·dt` = 1.6 and 70 % at 1.8, where the ball still
+//!   holds; the pair's own force has no such limit). With the mass properties computed before the
+//!   first step, that step would be coupled but blind to the press, at the oscillation's full
+//!   speed: the kick then doubles the energy at `ω·dt` = 1 and lifts the ball at 1.4. The explicit
+//!   midpoint this replaced (the depth the present rate alone reaches by mid-step) lost the
+//!   oscillation's energy balance by 110 %, 457 % and 121 % at the same `ω·dt`.
+//! - **Impact** (`link_impact_peak_force`): the ball swings into the pad at 0.5 m/s, `ω·dt` = 0.25
+//!   (12 steps per contact); the largest step force is within 5 % of the undamped peak
+//!   `v·√(k·m_eff)` (measured +1.57 %; the sampled half-sine is low by at most `1 − cos(π/24)` =
+//!   0.9 %; first touch and lift-off inside a step cost an energy error of order `(ω·dt)²`, 6 %, in
+//!   either direction, which moves the peak by half as much). An impact is not asked to conserve
 //!   energy at large `ω·dt`: touch-down and lift-off fall inside steps.
 
 use arm_sim::contact::{ContactWorld, Material, MaterialKind};

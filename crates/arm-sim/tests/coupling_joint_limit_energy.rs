@@ -8,17 +8,19 @@
 //! change can only fall where the world dissipates (the limit's inelastic stop; the drive zeroes
 //! rapier's joint damping) and rises only by numerical error.
 //!
-//! - While the link sits on its limit (0.5–2 s) it may rise by at most 1e-4 J (0.3 % of the
-//!   link's kinetic energy at impact, 0.0345 J): the `f32` round-off of the audit's 1.5 J of
-//!   potential energy is 2e-7 J, and the coupling's own drift with a spring 200× the thesis's is
-//!   4e-5 of the energy it moves (docs/coupling.md). Without the stop the audit rose 0.07 J in
-//!   that window (the prediction moved the stopped link, and the joint booked each step's
-//!   difference as work on it).
+//! - While the link sits on its limit (0.5–2 s) it may rise by at most 1e-8 J (3e-7 of the
+//!   link's kinetic energy at impact, 0.035 J): the `f64` round-off of the audit's 1.5 J of
+//!   potential energy is 3e-16 J, and the coupling's own drift with a spring 200× the thesis's is
+//!   1.9e-7 of the energy it moves (docs/coupling.md), 7e-9 J of the impact's. Measured
+//!   2.9e-11 J. With rapier's `f32` build the round-off was 2e-7 J, the drift 4e-5 and the
+//!   bound 1e-4 J. Without the stop the audit rose 0.07 J in that window (the prediction moved
+//!   the stopped link, and the joint booked each step's difference as work on it).
 //! - Over the whole run it may rise by at most a quarter of the impact's kinetic energy. That
 //!   rise is rapier's, at the bounces just after the impact: its limit lets a link penetrate for
 //!   one step and then pushes it back by position (its `erp` bias) against the SEA's torque, work
-//!   `τ·δ` that no velocity accounts for; measured 4.6e-3 J (13 %) at a 1.1e-4 rad bounce under
-//!   22 N·m. The prediction does not model that push (docs/coupling.md, "Stops": limits).
+//!   `τ·δ` that no velocity accounts for; measured 2.1e-4 J (0.6 %) with rapier's `f64` build
+//!   (4.6e-3 J, 13 %, at a 1.1e-4 rad bounce under 22 N·m with its `f32` build). The prediction
+//!   does not model that push (docs/coupling.md, "Stops": limits).
 
 use arm_sim::scenario::parse_scenario;
 use arm_sim::sim::{ArmWorld, Runner, Variant};
@@ -113,8 +115,8 @@ action = {{ kind = "move", target_rad = 3.5, speed_rad_s = 2.0 }}
         "the link sat on its limit for only {stopped} steps"
     );
     assert!(
-        settled_rise <= 1e-4,
-        "on its limit the arm gained {settled_rise:.3e} J (bound 1e-4 J)"
+        settled_rise <= 1e-8,
+        "on its limit the arm gained {settled_rise:.3e} J (bound 1e-8 J)"
     );
     assert!(
         rise <= 0.25 * peak_ke,

@@ -10,15 +10,16 @@
 //! energy plus the joints' stored energy, less what the actuators put in) is checked until the
 //! first joint limit acts in the prediction (at 0.30 s, the elbow), where nothing in the world
 //! dissipates or pushes by position: its rise may be at most 1e-3 of the arm's peak kinetic
-//! energy in that window. Measured 1.6e-4 J against 0.35 J (4.5e-4). What remains is not the
-//! coupling's (its drift with a constant mass matrix is 4e-5 of the energy it moves,
+//! energy in that window. Measured 1.6e-4 J against 0.36 J (4.4e-4; 4.5e-4 with rapier's `f32`
+//! build, so round-off never set it: `f64`'s is 3e-16 J of the audit's energy). What remains is
+//! not the coupling's (its drift with a constant mass matrix is 1.9e-7 of the energy it moves,
 //! docs/coupling.md) but rapier's step of a configuration-dependent mass matrix and
-//! velocity-product forces over a step in which the wrist turns by up to 0.05 rad, and the
-//! audit's `f32` round-off; neither has a closed-form size, so the bound is the measurement
-//! with a margin of about two, far below what a non-converging prediction makes (a divergence).
+//! velocity-product forces over a step in which the wrist turns by up to 0.05 rad, which has no
+//! closed-form size, so the bound is the measurement with a margin of about two, far below what
+//! a non-converging prediction makes (a divergence).
 //! After the limits act the audit is not bounded here: rapier's limit pushes a penetrating link
-//! back by position, work no velocity accounts for (measured up to 13 % of an impact's kinetic
-//! energy per bounce in `coupling_joint_limit_energy`).
+//! back by position, work no velocity accounts for (measured 0.6 % of an impact's kinetic energy
+//! in `coupling_joint_limit_energy`, 13 % with rapier's `f32` build).
 
 use arm_sim::scenario::parse_scenario;
 use arm_sim::sim::{ArmWorld, Runner, Variant};
