@@ -4,7 +4,11 @@ docs/arm.md ("SEA against stiff"): per scenario and variant the worst gearbox to
 intermittent rating, and per surface the impulse, the peak force (or "unresolved" when the step
 does not resolve it, `peak_resolved`), the bounces and the contact verdict.
 
-Usage: scripts/first-command-table.py [OUT_DIR]   (default: out)
+With `--verdicts OWN_DIR` it renders docs/arm.md's "Contact verdicts" table instead: per
+scenario the three variants' verdicts from OUT_DIR and the SEA's at the scenario's own step from
+OWN_DIR, which `arm-sim run scenarios/*.toml --json --out OWN_DIR` writes.
+
+Usage: scripts/first-command-table.py [OUT_DIR] [--verdicts OWN_DIR]   (default: out)
 Stdlib only; reads the JSON the first command writes, computes nothing new.
 """
 import json
@@ -36,11 +40,54 @@ def peak(c):
     return f'{c["peak_force_n"]:.1f}'
 
 
+def short_verdict(c, own=False):
+    """A verdict cell: bold when not stable, with its amplitude and frequency, and the amplitude
+    against the floor for the own-step column's settled contacts."""
+    v = VERDICT.get(c["verdict"], c["verdict"])
+    if c["verdict"] in ("settled", "left", "never_touched"):
+        if own and c["verdict"] == "settled":
+            return f'settled ({c["oscillation_amplitude_n"]:.2f} N, floor {c["residual_floor_n"]:.2f} N)'
+        return v
+    return f'**{v}** ({c["oscillation_amplitude_n"]:.0f} N at {c["oscillation_frequency_hz"]:.0f} Hz)'
+
+
+def step_label(dt_s):
+    return f"{dt_s * 1e6:g} µs" if dt_s < 1e-3 else f"{dt_s * 1e3:g} ms"
+
+
+def verdict_table(files, own_dir):
+    print("| scenario (comparison step) | SEA | stiff, open loop | stiff, same gains | SEA at its own step |")
+    print("|---|---|---|---|---|")
+    for f in files:
+        d = json.loads(f.read_text())
+        own_file = own_dir / f.name
+        if not own_file.exists():
+            sys.exit(f"no {own_file}: run `arm-sim run scenarios/*.toml --json --out {own_dir}` first")
+        own = json.loads(own_file.read_text())
+        runs = {d["sea"]["variant"]: d["sea"]} | {b["variant"]: b for b in d["baselines"]}
+        for i, c in enumerate(d["sea"]["contacts"]):
+            cells = [short_verdict(runs[v]["contacts"][i]) for v in VARIANTS]
+            cells.append(short_verdict(own["sea"]["contacts"][i], own=True))
+            step = step_label(round(d["sea"]["simulated_s"] / d["sea"]["steps"], 12))
+            print(f'| `{d["scenario"]}` ({step}) | ' + " | ".join(cells) + " |")
+
+
 def main():
-    out = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "out")
+    args = sys.argv[1:]
+    own_dir = None
+    if "--verdicts" in args:
+        k = args.index("--verdicts")
+        if k + 1 >= len(args):
+            sys.exit("--verdicts needs the folder of the own-step runs")
+        own_dir = pathlib.Path(args[k + 1])
+        del args[k:k + 2]
+    out = pathlib.Path(args[0] if args else "out")
     files = sorted(out.glob("*.json"))
     if not files:
         sys.exit(f"no NAME.json in {out}: run the README's first command first")
+    if own_dir is not None:
+        verdict_table(files, own_dir)
+        return
     print("| scenario | | SEA | stiff, open loop | stiff, same gains |")
     print("|---|---|---|---|---|")
     for f in files:
