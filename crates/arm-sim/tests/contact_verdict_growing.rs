@@ -20,11 +20,16 @@ use arm_sim::metrics::{ContactTrace, Verdict};
 use std::f64::consts::PI;
 
 fn trace(a: impl Fn(f64) -> f64) -> ContactTrace {
+    trace_from(0.5, a)
+}
+
+/// `10 + a(t)·sin(2π·20 t)` N from `start_s`, no contact before; 4 s at 1 ms.
+fn trace_from(start_s: f64, a: impl Fn(f64) -> f64) -> ContactTrace {
     let dt = 1e-3;
     let samples = (0..4000)
         .map(|i| {
             let t = (i + 1) as f64 * dt;
-            if t < 0.5 {
+            if t < start_s {
                 0.0
             } else {
                 10.0 + a(t) * (2.0 * PI * 20.0 * t).sin()
@@ -50,19 +55,7 @@ fn a_steady_cycle_above_the_floor_is_not_growing() {
 
 #[test]
 fn a_contact_that_begins_late_is_not_growing() {
-    let dt = 1e-3;
-    let samples = (0..4000)
-        .map(|i| {
-            let t = (i + 1) as f64 * dt;
-            if t < 3.0 {
-                0.0
-            } else {
-                let a = 5.0 * (-(t - 3.0) / 1.0).exp();
-                10.0 + a * (2.0 * PI * 20.0 * t).sin()
-            }
-        })
-        .collect();
-    let m = ContactTrace::from_samples(dt, samples).metrics();
+    let m = trace_from(3.0, |t| 5.0 * (-(t - 3.0) / 1.0).exp()).metrics();
     assert_ne!(m.verdict, Verdict::Growing, "{:?}", m.verdict);
     assert_eq!(m.late_contact_losses, 0);
 }
